@@ -1,0 +1,74 @@
+#include "AmbientOcclusion.h"
+
+#include "DensityEvaluation.h"
+#include "ParallelFor.h"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+namespace strata {
+namespace {
+// Sample counts per ray, as in the GPU Gems 3 chapter's order of magnitude: enough short-range samples
+// that a crease one voxel wide is seen, few long-range ones because they evaluate the full function.
+constexpr int kShortSamples = 8;
+constexpr int kLongSamples = 4;
+// Rays start half a voxel off the surface so a vertex does not occlude itself.
+constexpr float kStartOffsetVoxels = 0.5f;
+} // namespace
+
+std::vector<glm::vec3> aoDirections(int n)
+{
+    std::vector<glm::vec3> dirs;
+    dirs.reserve(size_t(n));
+    const float golden = float(M_PI) * (3.0f - std::sqrt(5.0f));
+    for (int i = 0; i < n; ++i) {
+        const float y = 1.0f - (float(i) + 0.5f) * 2.0f / float(n);
+        const float r = std::sqrt(std::max(0.0f, 1.0f - y * y));
+        const float phi = golden * float(i);
+        dirs.emplace_back(r * std::cos(phi), y, r * std::sin(phi));
+    }
+    return dirs;
+}
+
+void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& density, const AoSettings& s,
+                             Mesh& mesh, int threads)
+{
+    mesh.ao.assign(mesh.vertexCount(), 1.0f);
+    if (s.strength <= 0.0f || s.rays <= 0 || mesh.vertexCount() == 0) return;
+    const std::vector<glm::vec3> dirs = aoDirections(s.rays);
+    const float voxel = std::min({field.geometry.spacing.x, field.geometry.spacing.y, field.geometry.spacing.z});
+    const float start = kStartOffsetVoxels * voxel;
+    const float shortReach = std::max(s.shortRange * voxel, start);
+    const float longReach = std::max(s.longRange, shortReach);
+    constexpr size_t kChunk = 1024;
+    const size_t chunks = (mesh.vertexCount() + kChunk - 1) / kChunk;
+    parallelFor(chunks, threads, [&](size_t c) {
+        const DensityKernel local = density;
+        const size_t end = std::min(mesh.vertexCount(), (c + 1) * kChunk);
+        for (size_t v = c * kChunk; v < end; ++v) {
+            const glm::vec3 p = mesh.positions[v];
+            const glm::vec3 n = mesh.normals[v];
+            int open = 0, counted = 0;
+            for (const glm::vec3& d : dirs) {
+                // Rays into the rock are blocked by definition; count only the hemisphere above.
+                if (glm::dot(d, n) <= 0.0f) continue;
+                ++counted;
+                bool blocked = false;
+                for (int i = 0; i < kShortSamples && !blocked; ++i) {
+                    const float t = start + (shortReach - start) * float(i + 1) / float(kShortSamples);
+                    blocked = sampleField(field, local, p + d * t) > 0.0f;
+                }
+                for (int i = 0; i < kLongSamples && !blocked; ++i) {
+                    const float t = shortReach + (longReach - shortReach) * float(i + 1) / float(kLongSamples);
+                    blocked = local(p + d * t) > 0.0f;
+                }
+                open += blocked ? 0 : 1;
+            }
+            const float openness = counted > 0 ? float(open) / float(counted) : 1.0f;
+            mesh.ao[v] = 1.0f - s.strength * (1.0f - openness);
+        }
+    });
+}
+
+} // namespace strata

@@ -1,0 +1,21 @@
+# strata_core: the project model, the density model, CPU marching cubes, mesh export, the JSON format.
+# Depends on C++20, GLM and QtCore only: no GL, no widgets.
+add_library(strata_core STATIC
+  AmbientOcclusion.cpp
+  DensityEvaluation.cpp
+  DensityKernel.cpp
+  JsonPath.cpp
+  MarchingCubesMesher.cpp
+  MeshExport.cpp
+  NoiseVolumes.cpp
+  OrbitCamera.cpp
+  ParamTable.cpp
+  Project.cpp
+  ProjectReader.cpp
+  ProjectWriter.cpp
+  ScalarField.cpp
+  TerrainBuilder.cpp
+)
+target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
+target_link_libraries(strata_core PUBLIC Qt6::Core glm::glm Threads::Threads PRIVATE strata_warnings)
+target_compile_definitions(strata_core PUBLIC GLM_FORCE_XYZW_ONLY QT_NO_KEYWORDS)

@@ -1,0 +1,37 @@
+#include "DensityEvaluation.h"
+
+#include "ParallelFor.h"
+
+#include <glm/common.hpp>
+
+namespace strata {
+
+void evaluateDensity(const DensityKernel& density, const GridGeometry& geometry, ScalarField& out, int threads)
+{
+    out.resize(geometry);
+    parallelFor(size_t(geometry.points.z), threads, [&](size_t k) {
+        const DensityKernel local = density; // per-thread copy: its uniforms stay in this core's cache
+        float* slice = out.values.data() + out.index(0, 0, int(k));
+        for (int j = 0; j < geometry.points.y; ++j)
+            for (int i = 0; i < geometry.points.x; ++i)
+                *slice++ = local(geometry.position(i, j, int(k)));
+    });
+}
+
+float sampleField(const ScalarField& field, const DensityKernel& density, glm::vec3 p)
+{
+    const GridGeometry& g = field.geometry;
+    const glm::vec3 u = (p - g.origin) / g.spacing;
+    const glm::vec3 top = glm::vec3(g.points - 1);
+    if (!(u.x >= 0.0f && u.y >= 0.0f && u.z >= 0.0f && u.x <= top.x && u.y <= top.y && u.z <= top.z))
+        return density(p);
+    const glm::ivec3 i0 = glm::min(glm::ivec3(u), g.points - 2);
+    const glm::vec3 t = u - glm::vec3(i0);
+    const size_t sx = 1, sy = size_t(g.points.x), sz = sy * size_t(g.points.y);
+    const float* v = field.values.data() + field.index(i0.x, i0.y, i0.z);
+    const float c00 = glm::mix(v[0], v[sx], t.x), c10 = glm::mix(v[sy], v[sy + sx], t.x);
+    const float c01 = glm::mix(v[sz], v[sz + sx], t.x), c11 = glm::mix(v[sz + sy], v[sz + sy + sx], t.x);
+    return glm::mix(glm::mix(c00, c10, t.y), glm::mix(c01, c11, t.y), t.z);
+}
+
+} // namespace strata

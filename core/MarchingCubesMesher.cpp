@@ -1,0 +1,343 @@
+#include "MarchingCubesMesher.h"
+
+#include "MarchingCubesTables.h"
+#include "ParallelFor.h"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+namespace strata {
+namespace {
+
+// Where a row of samples (fixed j, k) changes sign along x: the first and one past the last cell whose
+// x-edge is crossed, and the solidity of the row's two ends. Rows with no crossing have first = cellsX,
+// last = 0. As in Flying Edges (Schroeder et al. 2015), cells of a row of cells outside the union of its
+// four rows' spans are inactive when each side's ends agree, which skips empty space cheaply.
+struct RowSpan {
+    int first;
+    int last;
+    bool leftSolid;
+    bool rightSolid;
+};
+
+// The corners a column of four samples (rows y0z0, y1z0, y0z1, y1z1) fills on the low-x and high-x side
+// of a cell; a cell's case is kLowX[column(i)] | kHighX[column(i + 1)].
+constexpr std::array<uint8_t, 16> makeSideBits(const int (&corners)[4])
+{
+    std::array<uint8_t, 16> bits{};
+    for (int m = 0; m < 16; ++m)
+        for (int r = 0; r < 4; ++r)
+            if (m & (1 << r)) bits[size_t(m)] = uint8_t(bits[size_t(m)] | (1u << corners[r]));
+    return bits;
+}
+constexpr int kLowCorners[4] = {0, 3, 4, 7};
+constexpr int kHighCorners[4] = {1, 2, 5, 6};
+constexpr std::array<uint8_t, 16> kLowX = makeSideBits(kLowCorners);
+constexpr std::array<uint8_t, 16> kHighX = makeSideBits(kHighCorners);
+
+// Lazily filled map from a block's edges to its local vertex indices, cleared by the entries it set.
+struct EdgeCache {
+    std::vector<int32_t> slots;
+    std::vector<uint32_t> touched;
+    void reset(size_t size)
+    {
+        if (slots.size() != size) slots.assign(size, -1);
+        else clear();
+    }
+    void clear()
+    {
+        for (uint32_t t : touched) slots[t] = -1;
+        touched.clear();
+    }
+};
+
+struct BlockWork {
+    glm::ivec3 c0, c1; // cells [c0, c1)
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<uint32_t> indices;
+    std::vector<std::pair<uint64_t, uint32_t>> shared;  // edge key -> local index, owned, on a low face
+    std::vector<std::pair<uint32_t, uint64_t>> foreign; // local index -> edge key owned by a neighbour
+    std::vector<uint32_t> remap;                        // local index -> global index
+    std::array<EdgeCache, 2> xEdges, yEdges;            // by z slice parity
+    EdgeCache zEdges;
+    uint32_t firstVertex = 0; // global numbers [firstVertex, firstVertex + owned) are this block's
+    uint32_t owned = 0;
+    size_t firstIndex = 0;
+};
+
+struct FieldView {
+    const float* v;
+    glm::ivec3 points;
+    glm::ivec3 cells;
+    glm::vec3 origin, spacing;
+    std::array<size_t, 3> stride;
+
+    size_t index(int i, int j, int k) const { return size_t(k) * stride[2] + size_t(j) * stride[1] + size_t(i); }
+
+    // Central differences inside, one-sided on the boundary, per world unit.
+    glm::vec3 gradient(int i, int j, int k) const
+    {
+        const int p[3] = {i, j, k};
+        const size_t at = index(i, j, k);
+        glm::vec3 g;
+        for (int a = 0; a < 3; ++a) {
+            const bool lo = p[a] > 0, hi = p[a] < points[a] - 1;
+            const float fp = hi ? v[at + stride[size_t(a)]] : v[at];
+            const float fm = lo ? v[at - stride[size_t(a)]] : v[at];
+            g[a] = (fp - fm) / (spacing[a] * float(int(lo) + int(hi)));
+        }
+        return g;
+    }
+};
+
+uint64_t edgeKey(const FieldView& f, int i, int j, int k, int axis)
+{
+    return uint64_t(f.index(i, j, k)) * 3u + uint64_t(axis);
+}
+
+int ownerBlock(int point, int blockCells, int blocks) { return std::min(point / blockCells, blocks - 1); }
+
+uint32_t makeVertex(const FieldView& f, BlockWork& b, const glm::ivec3& p, int axis)
+{
+    const size_t i0 = f.index(p.x, p.y, p.z);
+    const size_t i1 = i0 + f.stride[size_t(axis)];
+    const float f0 = f.v[i0], f1 = f.v[i1];
+    const float t = f0 / (f0 - f1); // signs differ, so f0 != f1
+    glm::vec3 offset(0.0f);
+    offset[axis] = t;
+    glm::ivec3 q = p;
+    q[axis] += 1;
+    b.positions.push_back(f.origin + f.spacing * (glm::vec3(p) + offset));
+    const glm::vec3 g = glm::mix(f.gradient(p.x, p.y, p.z), f.gradient(q.x, q.y, q.z), t);
+    const float len = glm::length(g);
+    b.normals.push_back(len > 0.0f ? -g / len : glm::vec3(0.0f, 1.0f, 0.0f));
+    const uint32_t local = uint32_t(b.positions.size() - 1);
+
+    // Ownership: the block holding the edge's lower end point owns it. Only the two axes across the
+    // edge can put it on a face shared with a neighbour.
+    bool foreign = false, shared = false;
+    for (int a = 0; a < 3; ++a) {
+        if (a == axis) continue;
+        if (p[a] == b.c1[a] && b.c1[a] < f.cells[a]) foreign = true;
+        if (p[a] == b.c0[a] && b.c0[a] > 0) shared = true;
+    }
+    const uint64_t key = edgeKey(f, p.x, p.y, p.z, axis);
+    if (foreign) b.foreign.emplace_back(local, key);
+    else if (shared) b.shared.emplace_back(key, local);
+    return local;
+}
+
+void scanRows(const FieldView& f, std::vector<RowSpan>& rows, int threads)
+{
+    const int nx = f.points.x;
+    rows.resize(size_t(f.points.y) * size_t(f.points.z));
+    parallelFor(size_t(f.points.z), threads, [&](size_t k) {
+        for (int j = 0; j < f.points.y; ++j) {
+            const float* r = f.v + f.index(0, j, int(k));
+            // Min and max first: most rows of most fields are all empty or all solid, and this loop
+            // vectorises where a search for the first crossing does not.
+            float lo = r[0], hi = r[0];
+            for (int i = 1; i < nx; ++i) {
+                lo = r[i] < lo ? r[i] : lo;
+                hi = r[i] > hi ? r[i] : hi;
+            }
+            RowSpan& s = rows[k * size_t(f.points.y) + size_t(j)];
+            s.leftSolid = r[0] > 0.0f;
+            s.rightSolid = r[nx - 1] > 0.0f;
+            if (lo > 0.0f || hi <= 0.0f) {
+                s.first = nx - 1;
+                s.last = 0;
+                continue;
+            }
+            int first = 0;
+            while ((r[first] > 0.0f) == (r[first + 1] > 0.0f)) ++first;
+            int last = nx - 2;
+            while ((r[last] > 0.0f) == (r[last + 1] > 0.0f)) --last;
+            s.first = first;
+            s.last = last + 1;
+        }
+    });
+}
+
+void meshBlock(const FieldView& f, const std::vector<RowSpan>& rows, BlockWork& b)
+{
+    b.positions.clear();
+    b.normals.clear();
+    b.indices.clear();
+    b.shared.clear();
+    b.foreign.clear();
+    const glm::ivec3 n = b.c1 - b.c0;
+    for (int s = 0; s < 2; ++s) {
+        b.xEdges[size_t(s)].reset(size_t(n.y + 1) * size_t(n.x));
+        b.yEdges[size_t(s)].reset(size_t(n.y) * size_t(n.x + 1));
+    }
+    b.zEdges.reset(size_t(n.y + 1) * size_t(n.x + 1));
+    const auto& tables = mc::kTables;
+    const size_t py = size_t(f.points.y);
+
+    for (int lk = 0; lk < n.z; ++lk) {
+        const int k = b.c0.z + lk;
+        b.xEdges[size_t((lk + 1) & 1)].clear();
+        b.yEdges[size_t((lk + 1) & 1)].clear();
+        b.zEdges.clear();
+        for (int lj = 0; lj < n.y; ++lj) {
+            const int j = b.c0.y + lj;
+            const RowSpan* r[4] = {&rows[size_t(k) * py + size_t(j)], &rows[size_t(k) * py + size_t(j + 1)],
+                                   &rows[size_t(k + 1) * py + size_t(j)],
+                                   &rows[size_t(k + 1) * py + size_t(j + 1)]};
+            int lo = std::min({r[0]->first, r[1]->first, r[2]->first, r[3]->first});
+            int hi = std::max({r[0]->last, r[1]->last, r[2]->last, r[3]->last});
+            const bool l = r[0]->leftSolid;
+            if (r[1]->leftSolid != l || r[2]->leftSolid != l || r[3]->leftSolid != l) lo = 0;
+            const bool h = r[0]->rightSolid;
+            if (r[1]->rightSolid != h || r[2]->rightSolid != h || r[3]->rightSolid != h) hi = f.cells.x;
+            lo = std::max(lo, b.c0.x);
+            hi = std::min(hi, b.c1.x);
+            if (lo >= hi) continue;
+
+            const float* v00 = f.v + f.index(0, j, k);
+            const float* v10 = f.v + f.index(0, j + 1, k);
+            const float* v01 = f.v + f.index(0, j, k + 1);
+            const float* v11 = f.v + f.index(0, j + 1, k + 1);
+            auto column = [&](int i) {
+                return unsigned(v00[i] > 0.0f) | unsigned(v10[i] > 0.0f) << 1 | unsigned(v01[i] > 0.0f) << 2 |
+                       unsigned(v11[i] > 0.0f) << 3;
+            };
+            unsigned left = column(lo);
+            for (int i = lo; i < hi; ++i) {
+                const unsigned right = column(i + 1);
+                const unsigned c = unsigned(kLowX[left]) | kHighX[right];
+                left = right;
+                if (c == 0 || c == 255) continue;
+                const int li = i - b.c0.x;
+                const int8_t* tri = tables.triangles[c].data();
+                for (int t = 0; t < tables.triangleCount[c] * 3; ++t) {
+                    const mc::CellEdge& e = mc::kCellEdge[size_t(tri[t])];
+                    EdgeCache* cache;
+                    size_t slot;
+                    if (e.axis == 0) {
+                        cache = &b.xEdges[size_t((lk + e.dz) & 1)];
+                        slot = size_t(lj + e.dy) * size_t(n.x) + size_t(li);
+                    } else if (e.axis == 1) {
+                        cache = &b.yEdges[size_t((lk + e.dz) & 1)];
+                        slot = size_t(lj) * size_t(n.x + 1) + size_t(li + e.dx);
+                    } else {
+                        cache = &b.zEdges;
+                        slot = size_t(lj + e.dy) * size_t(n.x + 1) + size_t(li + e.dx);
+                    }
+                    int32_t& vertex = cache->slots[slot];
+                    if (vertex < 0) {
+                        vertex = int32_t(makeVertex(f, b, {i + e.dx, j + e.dy, k + e.dz}, e.axis));
+                        cache->touched.push_back(uint32_t(slot));
+                    }
+                    b.indices.push_back(uint32_t(vertex));
+                }
+            }
+        }
+    }
+    std::sort(b.shared.begin(), b.shared.end());
+}
+
+} // namespace
+
+struct MarchingCubesMesher::Scratch {
+    std::vector<RowSpan> rows;
+    std::vector<BlockWork> blocks;
+};
+
+MarchingCubesMesher::MarchingCubesMesher()
+    : scratch_(std::make_unique<Scratch>())
+{
+}
+MarchingCubesMesher::~MarchingCubesMesher() = default;
+
+Mesh MarchingCubesMesher::mesh(const ScalarField& field, const MeshOptions& options)
+{
+    Mesh m;
+    meshInto(field, options, m);
+    return m;
+}
+
+MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOptions& options, Mesh& out)
+{
+    out.clear();
+    const GridGeometry& g = field.geometry;
+    MeshStats stats;
+    if (g.points.x < 2 || g.points.y < 2 || g.points.z < 2 || field.values.size() != g.pointCount())
+        return stats;
+    const FieldView f{field.values.data(),
+                      g.points,
+                      g.cells(),
+                      g.origin,
+                      g.spacing,
+                      {1, size_t(g.points.x), size_t(g.points.x) * size_t(g.points.y)}};
+    const int bc = std::max(1, options.blockCells);
+    const glm::ivec3 nb = (f.cells + bc - 1) / bc;
+    const size_t blockCount = size_t(nb.x) * size_t(nb.y) * size_t(nb.z);
+    stats.blocks = blockCount;
+
+    std::vector<BlockWork>& blocks = scratch_->blocks;
+    blocks.resize(blockCount);
+    for (int bz = 0, b = 0; bz < nb.z; ++bz)
+        for (int by = 0; by < nb.y; ++by)
+            for (int bx = 0; bx < nb.x; ++bx, ++b) {
+                const glm::ivec3 c0 = glm::ivec3(bx, by, bz) * bc;
+                blocks[size_t(b)].c0 = c0;
+                blocks[size_t(b)].c1 = glm::min(c0 + bc, f.cells);
+            }
+
+    scanRows(f, scratch_->rows, options.threads);
+    parallelFor(blockCount, options.threads, [&](size_t b) { meshBlock(f, scratch_->rows, blocks[b]); });
+
+    // Weld: owned vertices are numbered block after block; foreign ones take their owner's number.
+    uint32_t vertexCount = 0;
+    size_t indexCount = 0;
+    for (BlockWork& b : blocks) {
+        b.firstVertex = vertexCount;
+        b.firstIndex = indexCount;
+        b.owned = uint32_t(b.positions.size() - b.foreign.size());
+        vertexCount += b.owned;
+        indexCount += b.indices.size();
+        stats.activeBlocks += b.indices.empty() ? 0 : 1;
+    }
+    parallelFor(blockCount, options.threads, [&](size_t bi) {
+        BlockWork& b = blocks[bi];
+        b.remap.assign(b.positions.size(), 0);
+        for (const auto& [local, key] : b.foreign) b.remap[local] = UINT32_MAX;
+        uint32_t next = b.firstVertex;
+        for (uint32_t& r : b.remap) r = r == UINT32_MAX ? UINT32_MAX : next++;
+    });
+    out.positions.resize(vertexCount);
+    out.normals.resize(vertexCount);
+    out.indices.resize(indexCount);
+    parallelFor(blockCount, options.threads, [&](size_t bi) {
+        BlockWork& b = blocks[bi];
+        for (const auto& [local, key] : b.foreign) {
+            const size_t point = size_t(key / 3u);
+            const glm::ivec3 p(int(point % f.stride[1]), int((point / f.stride[1]) % size_t(f.points.y)),
+                         int(point / f.stride[2]));
+            glm::ivec3 owner;
+            for (int a = 0; a < 3; ++a) owner[a] = ownerBlock(p[a], bc, nb[a]);
+            const BlockWork& o = blocks[(size_t(owner.z) * size_t(nb.y) + size_t(owner.y)) * size_t(nb.x) +
+                                        size_t(owner.x)];
+            const auto it = std::lower_bound(o.shared.begin(), o.shared.end(), std::make_pair(key, 0u));
+            // The owner always made this vertex: every cell around a crossed edge is active.
+            b.remap[local] = o.remap[it->second];
+        }
+        for (size_t v = 0; v < b.positions.size(); ++v) {
+            const uint32_t gv = b.remap[v];
+            if (gv - b.firstVertex >= b.owned) continue; // foreign: written by its owner
+            out.positions[gv] = b.positions[v];
+            out.normals[gv] = b.normals[v];
+        }
+        for (size_t i = 0; i < b.indices.size(); ++i) out.indices[b.firstIndex + i] = b.remap[b.indices[i]];
+    });
+    return stats;
+}
+
+} // namespace strata

@@ -1,0 +1,47 @@
+#pragma once
+// CPU marching cubes (Lorensen & Cline 1987) over a sampled scalar field, block-parallel.
+//
+// The volume is cut into blocks of cells, meshed independently on all cores and welded: a vertex on an
+// edge two blocks share is created once, by the block that owns the edge's lower end point, and the
+// other block's triangles point at it. Vertices lie on the crossed edges by linear interpolation, normals
+// are minus the interpolated central-difference gradient. Every vertex is computed from the same samples
+// whichever block creates it, so the triangles do not depend on the thread count or the block size
+// (their order in the index buffer does).
+//
+// A mesher keeps its scratch buffers between calls and meshInto() reuses the caller's mesh: a rebuild
+// touches no fresh pages (a first touch costs ~10 us per 4 KiB page on the reference machine).
+
+#include "Mesh.h"
+#include "ScalarField.h"
+
+#include <memory>
+
+namespace strata {
+
+struct MeshOptions {
+    int threads = 0;          // 0: one per hardware thread
+    int blockCells = 48;      // cells per block side (the project's voxelsPerBlock)
+};
+
+struct MeshStats {
+    size_t blocks = 0;
+    size_t activeBlocks = 0; // blocks that produced triangles
+};
+
+class MarchingCubesMesher {
+public:
+    MarchingCubesMesher();
+    ~MarchingCubesMesher();
+    MarchingCubesMesher(const MarchingCubesMesher&) = delete;
+    MarchingCubesMesher& operator=(const MarchingCubesMesher&) = delete;
+
+    // Replaces out's contents (positions, normals, indices; ao is cleared).
+    MeshStats meshInto(const ScalarField& field, const MeshOptions& options, Mesh& out);
+    Mesh mesh(const ScalarField& field, const MeshOptions& options = {});
+
+private:
+    struct Scratch;
+    std::unique_ptr<Scratch> scratch_;
+};
+
+} // namespace strata

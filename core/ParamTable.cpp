@@ -1,0 +1,266 @@
+#include "ParamTable.h"
+
+#include "DensityUniforms.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace strata {
+namespace {
+
+constexpr std::string_view kPresetNames[] = {"sphere", "torus", "cascades", "terrain"};
+constexpr std::string_view kTargetNames[] = {"warp", "density"};
+constexpr std::string_view kTechniqueNames[] = {"colour",          "normal",    "offset",
+                                                "offsetLimited",   "steep",     "occlusion",
+                                                "occlusionShadowed"};
+constexpr std::string_view kViewModeNames[] = {"terrain", "materials"};
+constexpr std::string_view kDebugViewNames[] = {"shaded", "normals", "ao", "triplanarWeights"};
+
+template <size_t N> int enumIndex(const std::string_view (&names)[N], const QString& name)
+{
+    for (size_t i = 0; i < N; ++i)
+        if (name == QLatin1String(names[i].data(), qsizetype(names[i].size()))) return int(i);
+    return 0; // unreachable for validated values
+}
+
+template <size_t N> QString enumName(const std::string_view (&names)[N], int index)
+{
+    return QString::fromLatin1(names[size_t(index)].data(), qsizetype(names[size_t(index)].size()));
+}
+
+constexpr unsigned kSphere = presetBit(DensityPreset::Sphere);
+constexpr unsigned kTorus = presetBit(DensityPreset::Torus);
+constexpr unsigned kCascades = presetBit(DensityPreset::Cascades);
+constexpr unsigned kTerrain = presetBit(DensityPreset::Terrain);
+constexpr unsigned kAll = kAllPresets;
+
+// One row per parameter. FLOAT(owner, key, member, default, min, max, softMin, softMax, step, presets, text)
+#define STRATA_FLOAT(O, KEY, M, DEF, MIN, MAX, SMIN, SMAX, STEP, PRE, DESC)                                 \
+    FieldDef<O>{KEY, ParamType::Float, ParamValue{double(DEF)}, MIN, MAX, SMIN, SMAX, STEP, DESC, {}, PRE,  \
+                [](const O& o) -> ParamValue { return double(o.M); },                                       \
+                [](O& o, const ParamValue& v) { o.M = float(std::get<double>(v)); }}
+#define STRATA_INT(O, KEY, M, DEF, MIN, MAX, SMIN, SMAX, PRE, DESC)                                         \
+    FieldDef<O>{KEY, ParamType::Int, ParamValue{double(DEF)}, MIN, MAX, SMIN, SMAX, 1.0, DESC, {}, PRE,     \
+                [](const O& o) -> ParamValue { return double(o.M); },                                       \
+                [](O& o, const ParamValue& v) { o.M = int(std::get<double>(v)); }}
+#define STRATA_BOOL(O, KEY, M, DEF, PRE, DESC)                                                              \
+    FieldDef<O>{KEY, ParamType::Bool, ParamValue{bool(DEF)}, 0, 1, 0, 1, 1.0, DESC, {}, PRE,                \
+                [](const O& o) -> ParamValue { return bool(o.M); },                                         \
+                [](O& o, const ParamValue& v) { o.M = std::get<bool>(v); }}
+#define STRATA_ENUM(O, KEY, M, TYPE, NAMES, DEF, PRE, DESC)                                                 \
+    FieldDef<O>{KEY, ParamType::Enum, ParamValue{QStringLiteral(DEF)}, 0, double(std::size(NAMES) - 1), 0,  \
+                double(std::size(NAMES) - 1), 1.0, DESC, NAMES, PRE,                                        \
+                [](const O& o) -> ParamValue { return enumName(NAMES, int(o.M)); },                         \
+                [](O& o, const ParamValue& v) { o.M = TYPE(enumIndex(NAMES, std::get<QString>(v))); }}
+#define STRATA_VEC3(O, KEY, M, DX, DY, DZ, MIN, MAX, STEP, PRE, DESC)                                       \
+    FieldDef<O>{KEY, ParamType::Vec3, ParamValue{glm::dvec3(DX, DY, DZ)}, MIN, MAX, MIN, MAX, STEP, DESC,   \
+                {}, PRE, [](const O& o) -> ParamValue { return glm::dvec3(o.M); },                          \
+                [](O& o, const ParamValue& v) { o.M = glm::vec3(std::get<glm::dvec3>(v)); }}
+#define STRATA_TEXT(O, KIND, KEY, M, DEF, DESC)                                                             \
+    FieldDef<O>{KEY, ParamType::KIND, ParamValue{QStringLiteral(DEF)}, 0, 0, 0, 0, 0, DESC, {}, kAll,       \
+                [](const O& o) -> ParamValue { return o.M; },                                               \
+                [](O& o, const ParamValue& v) { o.M = std::get<QString>(v); }}
+
+using P = Project;
+
+} // namespace
+
+std::span<const ProjectParam> projectParams()
+{
+    static const ProjectParam table[] = {
+        // --- density: which formula, and what every preset shares
+        STRATA_ENUM(P, "density.preset", density.preset, DensityPreset, kPresetNames, "cascades", kAll,
+                    "density formula: sphere, torus, cascades (GPU Gems 3 ch. 1) or terrain"),
+        STRATA_INT(P, "density.seed", density.seed, 1, 0, 2147483647, 0, 9999, kAll,
+                   "seed of the four noise volumes"),
+        STRATA_FLOAT(P, "density.epsilon", density.epsilon, 1e-6, 0, 0.1, 0, 0.01, 1e-6, kAll,
+                     "added to every distance so no sample is infinite or NaN"),
+        STRATA_VEC3(P, "density.centre", density.centre, 0, 0, 0, -100, 100, 0.01, kSphere | kTorus,
+                    "centre of the sphere or torus (world units)"),
+        STRATA_FLOAT(P, "density.radius", density.radius, 0.8, 0.001, 100, 0.05, 3, 0.01, kSphere,
+                     "sphere radius (world units)"),
+        STRATA_FLOAT(P, "density.majorRadius", density.majorRadius, 0.7, 0.001, 100, 0.05, 3, 0.01, kTorus,
+                     "torus: distance from the centre to the tube's axis"),
+        STRATA_FLOAT(P, "density.minorRadius", density.minorRadius, 0.25, 0.001, 100, 0.02, 1.5, 0.01,
+                     kTorus, "torus: radius of the tube"),
+        // --- cascades (DESIGN.md, the seed report 2.4)
+        STRATA_FLOAT(P, "density.channel", density.channel, 1, -100, 100, 0, 5, 0.05, kCascades,
+                     "water channel: subtracts channel * (1/|h| - 3) down the centre"),
+        STRATA_FLOAT(P, "density.edge", density.edge, 2, 0, 1000, 0, 10, 0.05, kCascades,
+                     "outer edge: subtracts edge * |h|^edgeExponent so the rock stays inside"),
+        STRATA_FLOAT(P, "density.edgeExponent", density.edgeExponent, 3, 0.1, 16, 0.5, 6, 0.05, kCascades,
+                     "outer edge exponent"),
+        STRATA_FLOAT(P, "density.helixRatio", density.helixRatio, 3, -100, 100, -6, 6, 0.05, kCascades,
+                     "helix: adds dot((cos(v*twist), ratio*sin(v*twist)), h)"),
+        STRATA_FLOAT(P, "density.helixTwist", density.helixTwist, 1, -100, 100, -4, 4, 0.01, kCascades,
+                     "helix: turns per world unit of height (radians)"),
+        STRATA_FLOAT(P, "density.shelf", density.shelf, 5, -1000, 1000, 0, 20, 0.1, kCascades,
+                     "shelves: adds shelf * cos(v * shelfFrequency)"),
+        STRATA_FLOAT(P, "density.shelfFrequency", density.shelfFrequency, 1, 0, 1000, 0, 10, 0.05,
+                     kCascades, "shelves per 2 pi world units of height"),
+        // --- terrain
+        STRATA_FLOAT(P, "density.groundHeight", density.groundHeight, -1, -1000, 1000, -4, 4, 0.05, kTerrain,
+                     "terrain: height of the ground plane"),
+        STRATA_FLOAT(P, "density.groundStrength", density.groundStrength, 1, 0, 1000, 0, 10, 0.05, kTerrain,
+                     "terrain: density gained per unit below the ground plane"),
+        // --- hard floor, every preset
+        STRATA_BOOL(P, "density.floorEnabled", density.floorEnabled, false, kAll,
+                    "hard floor: add solid below floorHeight"),
+        STRATA_FLOAT(P, "density.floorHeight", density.floorHeight, -3.5, -1000, 1000, -4, 4, 0.05, kAll,
+                     "hard floor height (world units)"),
+        STRATA_FLOAT(P, "density.floorStrength", density.floorStrength, 10, 0, 1e4, 0, 100, 0.5, kAll,
+                     "density added below the floor"),
+
+        // --- grid
+        STRATA_INT(P, "grid.blocksX", grid.blocksX, 3, 1, 256, 1, 16, kAll, "blocks along x"),
+        STRATA_INT(P, "grid.blocksY", grid.blocksY, 8, 1, 256, 1, 16, kAll, "blocks along y"),
+        STRATA_INT(P, "grid.blocksZ", grid.blocksZ, 3, 1, 256, 1, 16, kAll, "blocks along z"),
+        STRATA_INT(P, "grid.voxelsPerBlock", grid.voxelsPerBlock, 48, 2, 512, 8, 96, kAll,
+                   "voxels along each side of a block"),
+        STRATA_VEC3(P, "grid.boundsMin", grid.boundsMin, -1.5, -4, -1.5, -1e4, 1e4, 0.1, kAll,
+                    "lower corner of the volume (world units)"),
+        STRATA_VEC3(P, "grid.boundsMax", grid.boundsMax, 1.5, 4, 1.5, -1e4, 1e4, 0.1, kAll,
+                    "upper corner of the volume (world units)"),
+
+        // --- ambient occlusion (Geiss: rays through the density)
+        STRATA_INT(P, "ao.rays", ao.rays, 32, 1, 256, 4, 64, kAll, "rays per vertex"),
+        STRATA_FLOAT(P, "ao.shortRange", ao.shortRange, 6, 0, 64, 0, 16, 0.5, kAll,
+                     "reach of the short-range samples (voxels)"),
+        STRATA_FLOAT(P, "ao.longRange", ao.longRange, 1, 0, 100, 0, 4, 0.05, kAll,
+                     "reach of the long-range samples (world units)"),
+        STRATA_FLOAT(P, "ao.strength", ao.strength, 1, 0, 1, 0, 1, 0.01, kAll,
+                     "0: no occlusion, 1: full occlusion"),
+
+        // --- material
+        STRATA_ENUM(P, "material.technique", material.technique, ParallaxTechnique, kTechniqueNames,
+                    "occlusion", kAll, "parallax technique on the terrain"),
+        STRATA_FLOAT(P, "material.heightFactor", material.heightFactor, 0.05, 0, 1, 0, 0.2, 0.005, kAll,
+                     "depth of the height map in texture units"),
+        STRATA_INT(P, "material.minLayers", material.minLayers, 8, 1, 256, 1, 64, kAll,
+                   "parallax occlusion: layers at normal incidence"),
+        STRATA_INT(P, "material.maxLayers", material.maxLayers, 32, 1, 256, 1, 128, kAll,
+                   "parallax occlusion: layers at grazing angles"),
+
+        // --- triplanar texturing
+        STRATA_TEXT(P, String, "triplanar.x", triplanar.x, "rock", "texture set projected along x"),
+        STRATA_TEXT(P, String, "triplanar.yTop", triplanar.yTop, "moss", "texture set on upward faces"),
+        STRATA_TEXT(P, String, "triplanar.yBottom", triplanar.yBottom, "rock", "texture set on downward faces"),
+        STRATA_TEXT(P, String, "triplanar.z", triplanar.z, "rock", "texture set projected along z"),
+        STRATA_FLOAT(P, "triplanar.blendSharpness", triplanar.blendSharpness, 3, 1, 64, 1, 8, 0.1, kAll,
+                     "exponent of the blend weights max(0, (|n| - 0.2) * 7)^k"),
+        STRATA_FLOAT(P, "triplanar.scale", triplanar.scale, 0.17, 1e-4, 1e3, 0.02, 2, 0.01, kAll,
+                     "texture repeats per world unit"),
+
+        // --- camera (orbit)
+        STRATA_VEC3(P, "camera.target", camera.target, 0, 0, 0, -1e4, 1e4, 0.01, kAll,
+                    "point the camera orbits (world units)"),
+        STRATA_FLOAT(P, "camera.yaw", camera.yaw, 35, -360, 360, -180, 180, 1, kAll,
+                     "orbit angle about +y (degrees)"),
+        STRATA_FLOAT(P, "camera.pitch", camera.pitch, 15, -89.9, 89.9, -89, 89, 1, kAll,
+                     "elevation above the horizon (degrees)"),
+        STRATA_FLOAT(P, "camera.distance", camera.distance, 11, 0.01, 1e4, 0.5, 50, 0.1, kAll,
+                     "distance from the target (world units)"),
+        STRATA_FLOAT(P, "camera.fovY", camera.fovY, 45, 5, 120, 10, 100, 1, kAll,
+                     "vertical field of view (degrees)"),
+
+        // --- view
+        STRATA_ENUM(P, "view.mode", view.mode, ViewMode, kViewModeNames, "terrain", kAll,
+                    "what the viewport shows: the terrain or the material panes"),
+        STRATA_ENUM(P, "view.debug", view.debug, DebugView, kDebugViewNames, "shaded", kAll,
+                    "debug view: shaded, normals as colour, ambient occlusion only, triplanar weights"),
+
+        // --- light
+        STRATA_FLOAT(P, "light.azimuth", light.azimuth, 40, -360, 360, -180, 180, 1, kAll,
+                     "sun direction about +y (degrees)"),
+        STRATA_FLOAT(P, "light.elevation", light.elevation, 50, -90, 90, -10, 90, 1, kAll,
+                     "sun elevation above the horizon (degrees)"),
+        STRATA_FLOAT(P, "light.intensity", light.intensity, 3, 0, 1000, 0, 10, 0.05, kAll,
+                     "sun intensity (scene-linear)"),
+        STRATA_VEC3(P, "light.colour", light.colour, 1, 0.96, 0.9, 0, 100, 0.01, kAll,
+                    "sun colour (linear Rec.709)"),
+
+        // --- colour management
+        STRATA_TEXT(P, String, "colour.display", colour.display, "sRGB", "OCIO display"),
+        STRATA_TEXT(P, String, "colour.view", colour.view, "sRGB", "OCIO view"),
+        STRATA_FLOAT(P, "colour.exposure", colour.exposure, 0, -20, 20, -5, 5, 0.1, kAll,
+                     "exposure in stops before the view transform"),
+    };
+    return table;
+}
+
+std::span<const PillarField> pillarFields()
+{
+    static const PillarField table[] = {
+        STRATA_FLOAT(Pillar, "x", x, 0, -1e4, 1e4, -1.5, 1.5, 0.01, kCascades, "pillar centre x (world)"),
+        STRATA_FLOAT(Pillar, "z", z, 0, -1e4, 1e4, -1.5, 1.5, 0.01, kCascades, "pillar centre z (world)"),
+        STRATA_FLOAT(Pillar, "strength", strength, 1, -100, 100, -3, 3, 0.05, kCascades,
+                     "adds strength * (1/|h - P| - 1)"),
+    };
+    return table;
+}
+
+std::span<const OctaveField> octaveFields()
+{
+    static const OctaveField table[] = {
+        STRATA_INT(NoiseOctave, "volume", volume, 0, 0, STRATA_NOISE_VOLUMES - 1, 0, 3, kAll,
+                   "which of the four noise volumes (0-3)"),
+        STRATA_FLOAT(NoiseOctave, "frequency", frequency, 1, 1e-4, 1e3, 0.05, 16, 0.01, kAll,
+                     "volume repeats per world unit"),
+        STRATA_FLOAT(NoiseOctave, "amplitude", amplitude, 0.1, -100, 100, -2, 2, 0.01, kAll,
+                     "scale of the noise value (-1..1)"),
+        STRATA_ENUM(NoiseOctave, "target", target, NoiseTarget, kTargetNames, "density", kAll,
+                    "warp: offsets the position; density: adds to the density"),
+    };
+    return table;
+}
+
+std::span<const TextureSetField> textureSetFields()
+{
+    static const TextureSetField table[] = {
+        STRATA_TEXT(TextureSet, String, "name", name, "", "name the triplanar slots refer to"),
+        STRATA_TEXT(TextureSet, Path, "albedo", albedo, "", "base colour image"),
+        STRATA_TEXT(TextureSet, Path, "normal", normal, "", "tangent-space normal map (raw)"),
+        STRATA_TEXT(TextureSet, Path, "height", height, "", "height map (raw, 1 = top)"),
+        STRATA_TEXT(TextureSet, Path, "roughness", roughness, "", "optional roughness map (raw)"),
+        STRATA_TEXT(TextureSet, Path, "ao", ao, "", "optional ambient occlusion map (raw)"),
+        STRATA_TEXT(TextureSet, String, "albedoColourSpace", albedoColourSpace, "sRGB",
+                    "OCIO colour space of the albedo image"),
+    };
+    return table;
+}
+
+static_assert(kPillarList.maxCount == STRATA_MAX_PILLARS, "the list limit is the shader's capacity");
+static_assert(kOctaveList.maxCount == STRATA_MAX_OCTAVES, "the list limit is the shader's capacity");
+
+const ProjectParam* findProjectParam(std::string_view key)
+{
+    for (const auto& p : projectParams())
+        if (p.key == key) return &p;
+    return nullptr;
+}
+
+QString typeName(ParamType t)
+{
+    switch (t) {
+    case ParamType::Float: return QStringLiteral("number");
+    case ParamType::Int: return QStringLiteral("integer");
+    case ParamType::Bool: return QStringLiteral("boolean");
+    case ParamType::Enum: return QStringLiteral("one of the names");
+    case ParamType::Vec3: return QStringLiteral("array of 3 numbers");
+    case ParamType::String: return QStringLiteral("string");
+    case ParamType::Path: return QStringLiteral("path");
+    }
+    return {};
+}
+
+QString formatValue(const ParamValue& v)
+{
+    if (const double* d = std::get_if<double>(&v)) return QString::number(*d, 'g', 9);
+    if (const bool* b = std::get_if<bool>(&v)) return *b ? QStringLiteral("true") : QStringLiteral("false");
+    if (const QString* s = std::get_if<QString>(&v)) return QLatin1Char('"') + *s + QLatin1Char('"');
+    const auto& c = std::get<glm::dvec3>(v);
+    return QStringLiteral("[%1, %2, %3]")
+        .arg(QString::number(c.x, 'g', 9), QString::number(c.y, 'g', 9), QString::number(c.z, 'g', 9));
+}
+
+} // namespace strata

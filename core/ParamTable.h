@@ -1,0 +1,78 @@
+#pragma once
+// The one declarative table of every editable parameter: name, type, default, range, step and a
+// one-line description. It drives validation and JSON (ProjectFile), CLI overrides (ParamOverride),
+// the dock widgets and docs/project-format.md. Modelled on f3d's options.json.
+//
+// Scalars of the project are FieldDef<Project>; the elements of the project's lists (pillars, noise
+// octaves, texture sets) have tables of their own over their element type.
+
+#include "Project.h"
+
+#include <QString>
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <string_view>
+#include <variant>
+
+namespace strata {
+
+enum class ParamType { Float, Int, Bool, Enum, Vec3, String, Path };
+
+// A parameter's value independent of its C++ member type: numbers (Float, Int) as double, Enum as its
+// name, String and Path as text, Vec3 as three doubles.
+using ParamValue = std::variant<double, bool, QString, glm::dvec3>;
+
+// Bit mask of the density presets a parameter applies to; kAllPresets where it is not preset-specific.
+constexpr unsigned presetBit(DensityPreset p) { return 1u << static_cast<int>(p); }
+constexpr unsigned kAllPresets = 0xFu;
+
+template <class Owner> struct FieldDef {
+    std::string_view key; // dotted path inside Owner's JSON object, e.g. "density.shelf"
+    ParamType type;
+    ParamValue defaultValue;
+    double min;     // hard range: anything outside is refused (Vec3: per component)
+    double max;
+    double softMin; // the range a slider offers; typing may go up to the hard range
+    double softMax;
+    double step;
+    std::string_view description;
+    std::span<const std::string_view> enumNames; // Enum only; index = the C++ enum's value
+    unsigned presets;
+    ParamValue (*get)(const Owner&);
+    void (*set)(Owner&, const ParamValue&);
+};
+
+using ProjectParam = FieldDef<Project>;
+using PillarField = FieldDef<Pillar>;
+using OctaveField = FieldDef<NoiseOctave>;
+using TextureSetField = FieldDef<TextureSet>;
+
+std::span<const ProjectParam> projectParams();
+std::span<const PillarField> pillarFields();
+std::span<const OctaveField> octaveFields();
+std::span<const TextureSetField> textureSetFields();
+
+// The lists of the project, each with its JSON key, its element table and the most elements it may hold.
+struct ListDef {
+    std::string_view key;
+    std::string_view description;
+    int maxCount;
+};
+constexpr ListDef kPillarList{"density.pillars", "cascades pillars: solid columns at (x, z)", 32};
+constexpr ListDef kOctaveList{"density.octaves",
+                              "noise octaves: domain warp or detail added to the density", 16};
+constexpr ListDef kTextureSetList{"textureSets", "texture sets (images for triplanar and materials)", 64};
+
+const ProjectParam* findProjectParam(std::string_view key);
+
+template <class Owner> void applyDefaults(std::span<const FieldDef<Owner>> table, Owner& owner)
+{
+    for (const auto& f : table) f.set(owner, f.defaultValue);
+}
+
+// Human-readable forms, for messages and docs: "0.8", "true", "\"cascades\"", "[0, 0, 0]".
+QString formatValue(const ParamValue& v);
+QString typeName(ParamType t);
+
+} // namespace strata

@@ -1,0 +1,346 @@
+// Reading and validating project files: ProjectFile.h.
+
+#include "JsonPath.h"
+#include "ParamTable.h"
+#include "ProjectFile.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSet>
+
+#include <cmath>
+
+namespace strata {
+namespace {
+
+QString qs(std::string_view s) { return QString::fromUtf8(s.data(), qsizetype(s.size())); }
+
+QString rangeText(double lo, double hi)
+{
+    return QStringLiteral("[%1, %2]").arg(QString::number(lo, 'g', 10), QString::number(hi, 'g', 10));
+}
+
+struct Reader {
+    std::vector<Diagnostic>& errors;
+    QString baseDir;
+
+    void error(const QString& path, const QString& message) { errors.push_back({path, message}); }
+
+    std::optional<double> number(const QJsonValue& v, const QString& path, double lo, double hi, bool integer)
+    {
+        const QString what = integer ? QStringLiteral("an integer") : QStringLiteral("a number");
+        if (!v.isDouble()) {
+            error(path, QStringLiteral("expected %1, got %2").arg(what, json::describe(v)));
+            return std::nullopt;
+        }
+        const double d = v.toDouble();
+        if (!std::isfinite(d)) {
+            error(path, QStringLiteral("expected a finite number, got %1").arg(d));
+            return std::nullopt;
+        }
+        if (integer && d != std::floor(d)) {
+            error(path, QStringLiteral("expected an integer, got %1").arg(json::describe(v)));
+            return std::nullopt;
+        }
+        if (d < lo || d > hi) {
+            error(path, QStringLiteral("expected %1 in %2, got %3").arg(what, rangeText(lo, hi), json::describe(v)));
+            return std::nullopt;
+        }
+        return d;
+    }
+
+    template <class Owner>
+    std::optional<ParamValue> value(const FieldDef<Owner>& f, const QJsonValue& v, const QString& path)
+    {
+        switch (f.type) {
+        case ParamType::Float:
+        case ParamType::Int:
+            if (auto d = number(v, path, f.min, f.max, f.type == ParamType::Int)) return ParamValue{*d};
+            return std::nullopt;
+        case ParamType::Bool:
+            if (v.isBool()) return ParamValue{v.toBool()};
+            error(path, QStringLiteral("expected true or false, got %1").arg(json::describe(v)));
+            return std::nullopt;
+        case ParamType::Enum: {
+            QStringList names;
+            for (auto n : f.enumNames) names << qs(n);
+            if (v.isString() && names.contains(v.toString())) return ParamValue{v.toString()};
+            error(path, QStringLiteral("expected one of %1, got %2").arg(names.join(QStringLiteral(", ")),
+                                                                        json::describe(v)));
+            return std::nullopt;
+        }
+        case ParamType::Vec3: {
+            if (!v.isArray() || v.toArray().size() != 3) {
+                error(path, QStringLiteral("expected an array of 3 numbers, got %1").arg(json::describe(v)));
+                return std::nullopt;
+            }
+            glm::dvec3 c;
+            bool ok = true;
+            for (int i = 0; i < 3; ++i) {
+                const auto d = number(v.toArray().at(i), QStringLiteral("%1[%2]").arg(path).arg(i), f.min, f.max,
+                                      false);
+                ok = ok && d.has_value();
+                if (d) c[i] = *d;
+            }
+            return ok ? std::optional<ParamValue>(ParamValue{c}) : std::nullopt;
+        }
+        case ParamType::String:
+        case ParamType::Path: {
+            if (!v.isString()) {
+                error(path, QStringLiteral("expected a string, got %1").arg(json::describe(v)));
+                return std::nullopt;
+            }
+            QString s = v.toString();
+            if (f.type == ParamType::Path && !s.isEmpty())
+                s = QDir::cleanPath(QDir(baseDir).absoluteFilePath(s));
+            return ParamValue{s};
+        }
+        }
+        return std::nullopt;
+    }
+
+    // Reads every field of `table` found in `object` into `out`; absent fields keep out's value.
+    template <class Owner>
+    void fields(std::span<const FieldDef<Owner>> table, const QJsonObject& object, const QString& prefix,
+                Owner& out)
+    {
+        for (const auto& f : table) {
+            const auto steps = json::splitPath(qs(f.key));
+            const QJsonValue v = json::get(object, *steps);
+            if (v.isUndefined()) continue;
+            if (auto parsed = value(f, v, prefix + qs(f.key))) f.set(out, *parsed);
+        }
+    }
+
+    // A list of objects, each read through its element table over the element defaults.
+    template <class Element>
+    void list(const QJsonObject& root, const ListDef& def, std::span<const FieldDef<Element>> table,
+              std::vector<Element>& out)
+    {
+        const QString key = qs(def.key);
+        const QJsonValue v = json::get(root, *json::splitPath(key));
+        if (v.isUndefined()) return; // keep the defaults
+        if (!v.isArray()) {
+            error(key, QStringLiteral("expected an array, got %1").arg(json::describe(v)));
+            return;
+        }
+        const QJsonArray a = v.toArray();
+        if (a.size() > def.maxCount) {
+            error(key, QStringLiteral("at most %1 entries are supported, got %2").arg(def.maxCount).arg(a.size()));
+            return;
+        }
+        out.clear();
+        QSet<QString> known;
+        for (const auto& f : table) known.insert(qs(f.key));
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            const QString path = QStringLiteral("%1[%2]").arg(key).arg(i);
+            if (!a.at(i).isObject()) {
+                error(path, QStringLiteral("expected an object, got %1").arg(json::describe(a.at(i))));
+                continue;
+            }
+            Element e;
+            applyDefaults(table, e);
+            const QJsonObject o = a.at(i).toObject();
+            fields(table, o, path + QLatin1Char('.'), e);
+            for (auto it = o.begin(); it != o.end(); ++it)
+                if (!known.contains(it.key())) e.extra.insert(it.key(), it.value());
+            out.push_back(std::move(e));
+        }
+    }
+};
+
+// Sections of the document that must be objects when present ("density", "grid", ...).
+QSet<QString> sectionNames()
+{
+    QSet<QString> s;
+    for (const auto& p : projectParams()) {
+        const QString key = qs(p.key);
+        s.insert(key.left(key.indexOf(QLatin1Char('.'))));
+    }
+    return s;
+}
+
+// The document with every key this version understands removed: what must survive a save untouched.
+QJsonObject unknownPart(QJsonObject root)
+{
+    root.remove(QStringLiteral("format"));
+    root.remove(QStringLiteral("version"));
+    for (const auto& p : projectParams()) json::remove(root, *json::splitPath(qs(p.key)));
+    for (const ListDef* l : {&kPillarList, &kOctaveList, &kTextureSetList})
+        json::remove(root, *json::splitPath(qs(l->key)));
+    return root;
+}
+
+void collectUnknown(const QJsonObject& o, const QString& prefix, std::vector<Diagnostic>& warnings)
+{
+    for (auto it = o.begin(); it != o.end(); ++it) {
+        const QString path = prefix.isEmpty() ? it.key() : prefix + QLatin1Char('.') + it.key();
+        if (it.value().isObject() && sectionNames().contains(path)) collectUnknown(it.value().toObject(), path, warnings);
+        else warnings.push_back({path, QStringLiteral("unknown key, kept as it is on save")});
+    }
+}
+
+// Migrations from older format versions, one step each, oldest first. Version 1 is the first.
+QJsonObject migrate(QJsonObject root, int /*fromVersion*/) { return root; }
+
+} // namespace
+
+ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
+{
+    ProjectLoad result;
+    Reader r{result.errors, baseDir};
+
+    const QJsonValue format = input.value(QStringLiteral("format"));
+    if (format.isUndefined()) r.error(QStringLiteral("format"), QStringLiteral("missing (expected \"strata-project\")"));
+    else if (format.toString() != QLatin1String(kProjectFormatName))
+        r.error(QStringLiteral("format"), QStringLiteral("expected \"strata-project\", got %1").arg(json::describe(format)));
+    const QJsonValue versionValue = input.value(QStringLiteral("version"));
+    if (versionValue.isUndefined()) {
+        r.error(QStringLiteral("version"), QStringLiteral("missing (expected an integer, at most %1)").arg(kProjectFormatVersion));
+        return result;
+    }
+    const auto version = r.number(versionValue, QStringLiteral("version"), 1, 1e9, true);
+    if (!version) return result;
+    if (*version > kProjectFormatVersion) {
+        r.error(QStringLiteral("version"),
+                QStringLiteral("the file was written by a newer Strata (format version %1); this build reads "
+                               "versions up to %2, so it refuses the file rather than lose what it cannot read")
+                    .arg(int(*version))
+                    .arg(kProjectFormatVersion));
+        return result;
+    }
+    const QJsonObject root = migrate(input, int(*version));
+
+    for (const QString& section : sectionNames()) {
+        const QJsonValue v = root.value(section);
+        if (!v.isUndefined() && !v.isObject())
+            r.error(section, QStringLiteral("expected an object, got %1").arg(json::describe(v)));
+    }
+    if (!root.value(QStringLiteral("density")).isObject())
+        r.error(QStringLiteral("density"), QStringLiteral("missing (every project needs a density model)"));
+    else if (!root.value(QStringLiteral("density")).toObject().contains(QStringLiteral("preset")))
+        r.error(QStringLiteral("density.preset"), QStringLiteral("missing (expected sphere, torus, cascades or terrain)"));
+
+    Project p = Project::defaults();
+    r.fields(projectParams(), root, QString(), p);
+    r.list(root, kPillarList, pillarFields(), p.density.pillars);
+    r.list(root, kOctaveList, octaveFields(), p.density.octaves);
+    p.textureSets.clear();
+    r.list(root, kTextureSetList, textureSetFields(), p.textureSets);
+    p.unknownKeys = unknownPart(root);
+    collectUnknown(p.unknownKeys, QString(), result.warnings);
+
+    if (!result.errors.empty()) return result;
+    for (Diagnostic& d : validateProject(p)) result.errors.push_back(std::move(d));
+    // Triplanar slots naming no texture set render as the placeholder: worth a warning, not a refusal.
+    QSet<QString> names;
+    for (const auto& t : p.textureSets) names.insert(t.name);
+    const std::pair<const char*, const QString*> slots[] = {{"triplanar.x", &p.triplanar.x},
+                                                            {"triplanar.yTop", &p.triplanar.yTop},
+                                                            {"triplanar.yBottom", &p.triplanar.yBottom},
+                                                            {"triplanar.z", &p.triplanar.z}};
+    for (const auto& [key, name] : slots)
+        if (!p.textureSets.empty() && !names.contains(*name))
+            result.warnings.push_back({QString::fromLatin1(key), QStringLiteral("no texture set named \"%1\"").arg(*name)});
+    if (result.errors.empty()) result.project = std::move(p);
+    return result;
+}
+
+std::vector<Diagnostic> validateProject(const Project& p)
+{
+    std::vector<Diagnostic> errors;
+    const char* axes[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a)
+        if (!(p.grid.boundsMin[a] < p.grid.boundsMax[a]))
+            errors.push_back({QStringLiteral("grid.boundsMax[%1]").arg(a),
+                              QStringLiteral("must be greater than grid.boundsMin[%1] along %2 (%3 <= %4)")
+                                  .arg(a)
+                                  .arg(QLatin1String(axes[a]))
+                                  .arg(double(p.grid.boundsMax[a]))
+                                  .arg(double(p.grid.boundsMin[a]))});
+    if (p.material.minLayers > p.material.maxLayers)
+        errors.push_back({QStringLiteral("material.minLayers"),
+                          QStringLiteral("must not exceed material.maxLayers (%1 > %2)")
+                              .arg(p.material.minLayers)
+                              .arg(p.material.maxLayers)});
+    const double bytes = gridMemoryBytes(p.grid);
+    if (bytes > kGridMemoryBudgetBytes) {
+        const auto& g = p.grid;
+        errors.push_back(
+            {QStringLiteral("grid"),
+             QStringLiteral("%1 x %2 x %3 blocks of %4^3 voxels would need %5 GiB for the density grid and the "
+                            "mesher; the budget is %6 GiB (lower grid.voxelsPerBlock or the block counts)")
+                 .arg(g.blocksX)
+                 .arg(g.blocksY)
+                 .arg(g.blocksZ)
+                 .arg(g.voxelsPerBlock)
+                 .arg(bytes / (1024.0 * 1024 * 1024), 0, 'f', 1)
+                 .arg(kGridMemoryBudgetBytes / (1024.0 * 1024 * 1024), 0, 'f', 0)});
+    }
+    QSet<QString> names;
+    for (size_t i = 0; i < p.textureSets.size(); ++i) {
+        const QString path = QStringLiteral("textureSets[%1].name").arg(i);
+        const QString& name = p.textureSets[i].name;
+        if (name.isEmpty()) errors.push_back({path, QStringLiteral("missing (every texture set needs a name)")});
+        else if (names.contains(name)) errors.push_back({path, QStringLiteral("\"%1\" is used twice").arg(name)});
+        names.insert(name);
+    }
+    return errors;
+}
+
+double gridMemoryBytes(const GridSettings& g)
+{
+    const double n = double(g.voxelsPerBlock);
+    const double px = double(g.blocksX) * n + 1, py = double(g.blocksY) * n + 1, pz = double(g.blocksZ) * n + 1;
+    // 4 bytes per density sample, plus the mesher's per-row spans (12 bytes per row of samples).
+    return px * py * pz * 4.0 + py * pz * 12.0;
+}
+
+ProjectLoad parseProject(const QByteArray& bytes, const QString& baseDir)
+{
+    QJsonParseError err{};
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &err);
+    if (err.error != QJsonParseError::NoError) {
+        // Report a line and column: that is what an editor shows.
+        const QByteArray before = bytes.left(err.offset);
+        const qsizetype line = before.count('\n') + 1;
+        const qsizetype column = err.offset - (before.lastIndexOf('\n') + 1) + 1;
+        ProjectLoad r;
+        r.errors.push_back({QString(), QStringLiteral("not valid JSON at line %1, column %2: %3%4")
+                                           .arg(line)
+                                           .arg(column)
+                                           .arg(err.errorString(),
+                                                err.offset >= bytes.size() - 1
+                                                    ? QStringLiteral(" (the file looks truncated)")
+                                                    : QString())});
+        return r;
+    }
+    if (!doc.isObject()) {
+        ProjectLoad r;
+        r.errors.push_back({QString(), QStringLiteral("expected a JSON object at the top level")});
+        return r;
+    }
+    return readProject(doc.object(), baseDir);
+}
+
+ProjectLoad loadProject(const QString& path)
+{
+    QFile file(path);
+    ProjectLoad r;
+    if (!file.open(QIODevice::ReadOnly)) {
+        r.errors.push_back({QString(), QStringLiteral("cannot open: %1").arg(file.errorString())});
+        return r;
+    }
+    if (file.size() > kMaxProjectFileBytes) {
+        r.errors.push_back({QString(), QStringLiteral("%1 MiB is too large for a project file (at most %2 MiB)")
+                                           .arg(double(file.size()) / (1024.0 * 1024), 0, 'f', 1)
+                                           .arg(kMaxProjectFileBytes / (1024 * 1024))});
+        return r;
+    }
+    return parseProject(file.readAll(), QFileInfo(path).absolutePath());
+}
+
+} // namespace strata

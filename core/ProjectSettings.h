@@ -1,0 +1,104 @@
+#pragma once
+// Everything in a project besides the density model. Defaults, ranges and meanings: ParamTable.cpp.
+
+#include <QJsonObject>
+#include <QString>
+#include <glm/vec3.hpp>
+
+#include <vector>
+
+namespace strata {
+
+struct GridSettings {
+    int blocksX{};
+    int blocksY{};
+    int blocksZ{};
+    int voxelsPerBlock{};
+    glm::vec3 boundsMin{};
+    glm::vec3 boundsMax{};
+    bool operator==(const GridSettings&) const = default;
+};
+
+struct AoSettings {
+    int rays{};
+    float shortRange{}; // voxels
+    float longRange{};  // world units
+    float strength{};
+    bool operator==(const AoSettings&) const = default;
+};
+
+enum class ParallaxTechnique : int {
+    ColourOnly = 0,
+    NormalMapping,
+    ParallaxOffset,
+    ParallaxOffsetLimited,
+    SteepParallax,
+    Occlusion,
+    OcclusionShadowed
+};
+
+struct MaterialSettings {
+    ParallaxTechnique technique{};
+    float heightFactor{};
+    int minLayers{};
+    int maxLayers{};
+    bool operator==(const MaterialSettings&) const = default;
+};
+
+// Paths are absolute in memory; the project file stores them relative to itself.
+struct TextureSet {
+    QString name;
+    QString albedo;
+    QString normal;
+    QString height;
+    QString roughness;
+    QString ao;
+    QString albedoColourSpace{};
+    QJsonObject extra;
+    bool operator==(const TextureSet&) const = default;
+};
+
+struct TriplanarSettings {
+    QString x{};
+    QString yTop{};
+    QString yBottom{};
+    QString z{};
+    float blendSharpness{};
+    float scale{};
+    bool operator==(const TriplanarSettings&) const = default;
+};
+
+struct CameraSettings {
+    glm::vec3 target{};
+    float yaw{};   // degrees about +y
+    float pitch{}; // degrees above the horizon
+    float distance{};
+    float fovY{};
+    bool operator==(const CameraSettings&) const = default;
+};
+
+enum class ViewMode : int { Terrain = 0, Materials = 1 };
+enum class DebugView : int { Shaded = 0, Normals = 1, AmbientOcclusion = 2, TriplanarWeights = 3 };
+
+struct ViewSettings {
+    ViewMode mode{};
+    DebugView debug{};
+    bool operator==(const ViewSettings&) const = default;
+};
+
+struct LightSettings {
+    float azimuth{};   // degrees about +y
+    float elevation{}; // degrees above the horizon
+    float intensity{};
+    glm::vec3 colour{};
+    bool operator==(const LightSettings&) const = default;
+};
+
+struct ColourSettings {
+    QString display{};
+    QString view{};
+    float exposure{};
+    bool operator==(const ColourSettings&) const = default;
+};
+
+} // namespace strata

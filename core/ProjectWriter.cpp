@@ -1,0 +1,192 @@
+// Writing project files and applying command-line overrides: ProjectFile.h.
+
+#include "JsonPath.h"
+#include "ParamTable.h"
+#include "ProjectFile.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+namespace strata {
+namespace {
+
+QString qs(std::string_view s) { return QString::fromUtf8(s.data(), qsizetype(s.size())); }
+
+// Model values are floats; write the shortest decimal that reads back as the same float ("0.8", not
+// "0.800000011920929"), so project files stay readable and diff cleanly.
+QJsonValue number(double d)
+{
+    if (!std::isfinite(d)) return QJsonValue(d); // written as null: the round-trip check refuses it
+    const float f = float(d);
+    if (double(f) != d) return QJsonValue(d);
+    char buf[32];
+    const auto res = std::to_chars(buf, buf + sizeof buf, f);
+    *res.ptr = '\0';
+    return QJsonValue(std::strtod(buf, nullptr));
+}
+
+template <class Owner>
+QJsonValue toJson(const FieldDef<Owner>& f, const Owner& o, const QDir& base)
+{
+    const ParamValue v = f.get(o);
+    switch (f.type) {
+    case ParamType::Float:
+    case ParamType::Int: return number(std::get<double>(v));
+    case ParamType::Bool: return std::get<bool>(v);
+    case ParamType::Vec3: {
+        const auto c = std::get<glm::dvec3>(v);
+        return QJsonArray{number(c.x), number(c.y), number(c.z)};
+    }
+    case ParamType::Path: {
+        const QString& path = std::get<QString>(v);
+        return path.isEmpty() ? path : base.relativeFilePath(path);
+    }
+    case ParamType::Enum:
+    case ParamType::String: return std::get<QString>(v);
+    }
+    return {};
+}
+
+template <class Element>
+QJsonArray listToJson(const std::vector<Element>& list, std::span<const FieldDef<Element>> table, const QDir& base)
+{
+    QJsonArray a;
+    for (const Element& e : list) {
+        QJsonObject o = e.extra;
+        for (const auto& f : table) json::set(o, *json::splitPath(qs(f.key)), toJson(f, e, base));
+        a.append(o);
+    }
+    return a;
+}
+
+} // namespace
+
+QJsonObject projectToJson(const Project& p, const QString& baseDir)
+{
+    const QDir base(baseDir);
+    QJsonObject root = p.unknownKeys;
+    root.insert(QStringLiteral("format"), QLatin1String(kProjectFormatName));
+    root.insert(QStringLiteral("version"), kProjectFormatVersion);
+    for (const auto& f : projectParams()) json::set(root, *json::splitPath(qs(f.key)), toJson(f, p, base));
+    json::set(root, *json::splitPath(qs(kPillarList.key)), listToJson(p.density.pillars, pillarFields(), base));
+    json::set(root, *json::splitPath(qs(kOctaveList.key)), listToJson(p.density.octaves, octaveFields(), base));
+    json::set(root, *json::splitPath(qs(kTextureSetList.key)), listToJson(p.textureSets, textureSetFields(), base));
+    return root;
+}
+
+QByteArray projectToBytes(const Project& p, const QString& baseDir)
+{
+    return QJsonDocument(projectToJson(p, baseDir)).toJson(QJsonDocument::Indented);
+}
+
+std::optional<QString> saveProject(const Project& p, const QString& path)
+{
+    const QString dir = QFileInfo(path).absolutePath();
+    const QByteArray bytes = projectToBytes(p, dir);
+    // Read back what would be written with the reader itself: the file on disk is always one that loads.
+    const ProjectLoad check = parseProject(bytes, dir);
+    if (!check.ok()) {
+        QStringList problems;
+        for (const auto& e : check.errors) problems << e.toString();
+        return QStringLiteral("%1: not saved, the project is invalid: %2").arg(path, problems.join(QStringLiteral("; ")));
+    }
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        return QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
+    if (file.write(bytes) != bytes.size()) {
+        file.cancelWriting();
+        return QStringLiteral("%1: write failed: %2").arg(path, file.errorString());
+    }
+    if (QFileInfo::exists(path)) {
+        const QString backup = path + QStringLiteral(".bak");
+        QFile::remove(backup);
+        if (!QFile::copy(path, backup)) {
+            file.cancelWriting();
+            return QStringLiteral("%1: not saved: cannot keep the previous version as %2").arg(path, backup);
+        }
+    }
+    if (!file.commit()) return QStringLiteral("%1: write failed: %2").arg(path, file.errorString());
+    return std::nullopt;
+}
+
+namespace {
+
+template <class Owner> const FieldDef<Owner>* findField(std::span<const FieldDef<Owner>> table, const QString& key)
+{
+    for (const auto& f : table)
+        if (qs(f.key) == key) return &f;
+    return nullptr;
+}
+
+QJsonValue typedValue(ParamType type, const QString& text)
+{
+    bool ok = false;
+    switch (type) {
+    case ParamType::Float:
+    case ParamType::Int: {
+        const double d = text.trimmed().toDouble(&ok);
+        return ok ? QJsonValue(d) : QJsonValue(text);
+    }
+    case ParamType::Bool: {
+        const QString t = text.trimmed().toLower();
+        if (t == QLatin1String("true") || t == QLatin1String("1") || t == QLatin1String("on")) return true;
+        if (t == QLatin1String("false") || t == QLatin1String("0") || t == QLatin1String("off")) return false;
+        return text;
+    }
+    case ParamType::Vec3: {
+        QJsonArray a;
+        for (const QString& part : text.split(QLatin1Char(','))) a.append(typedValue(ParamType::Float, part));
+        return a;
+    }
+    case ParamType::Enum:
+    case ParamType::String:
+    case ParamType::Path: return text;
+    }
+    return text;
+}
+
+} // namespace
+
+std::optional<QString> applyOverride(QJsonObject& root, const QString& assignment)
+{
+    const qsizetype eq = assignment.indexOf(QLatin1Char('='));
+    if (eq <= 0) return QStringLiteral("--set %1: expected key=value").arg(assignment);
+    const QString key = assignment.left(eq).trimmed();
+    const QString text = assignment.mid(eq + 1);
+    const auto steps = json::splitPath(key);
+    if (!steps) return QStringLiteral("--set %1: malformed key").arg(key);
+
+    std::optional<ParamType> type;
+    if (const ProjectParam* p = findProjectParam(key.toStdString())) type = p->type;
+    // A list element's field: "<list>[i].<field>".
+    const std::pair<const ListDef*, int> lists[] = {{&kPillarList, 0}, {&kOctaveList, 1}, {&kTextureSetList, 2}};
+    for (const auto& [list, which] : lists) {
+        const QString prefix = qs(list->key) + QLatin1Char('[');
+        if (type || !key.startsWith(prefix) || steps->size() < 2) continue;
+        const QString field = steps->last();
+        const ParamType* t = nullptr;
+        if (which == 0) { if (auto f = findField(pillarFields(), field)) t = &f->type; }
+        else if (which == 1) { if (auto f = findField(octaveFields(), field)) t = &f->type; }
+        else if (auto f = findField(textureSetFields(), field)) t = &f->type;
+        if (!t) return QStringLiteral("--set %1: %2 has no field '%3'").arg(key, qs(list->key), field);
+        type = *t;
+        // A list the document leaves out is the default list: index into that.
+        const QStringList listSteps = *json::splitPath(qs(list->key));
+        if (json::get(root, listSteps).isUndefined())
+            json::set(root, listSteps, json::get(projectToJson(Project::defaults(), QString()), listSteps));
+    }
+    if (!type) return QStringLiteral("--set %1: unknown parameter (see docs/project-format.md)").arg(key);
+    if (!json::set(root, *steps, typedValue(*type, text)))
+        return QStringLiteral("--set %1: no such element (lists can grow by one at the end)").arg(key);
+    return std::nullopt;
+}
+
+} // namespace strata

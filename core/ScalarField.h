@@ -1,0 +1,46 @@
+#pragma once
+// A scalar field sampled on a regular grid: sample (i, j, k) sits at origin + spacing * (i, j, k),
+// x fastest. The density of a project, or any field a benchmark or test builds.
+
+#include "ProjectSettings.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace strata {
+
+struct GridGeometry {
+    glm::ivec3 points{0};
+    glm::vec3 origin{0.0f};
+    glm::vec3 spacing{1.0f};
+
+    size_t pointCount() const { return size_t(points.x) * size_t(points.y) * size_t(points.z); }
+    glm::ivec3 cells() const { return points - 1; }
+    glm::vec3 position(int i, int j, int k) const { return origin + spacing * glm::vec3(i, j, k); }
+
+    // N samples over [lo, hi] per axis, the first on lo and the last on hi.
+    static GridGeometry spanning(glm::ivec3 points, glm::vec3 lo, glm::vec3 hi);
+    // The project's volume: blocks * voxelsPerBlock cells per axis over the bounds.
+    static GridGeometry fromSettings(const GridSettings& g);
+};
+
+struct ScalarField {
+    GridGeometry geometry;
+    std::vector<float> values;
+
+    size_t index(int i, int j, int k) const
+    {
+        return (size_t(k) * size_t(geometry.points.y) + size_t(j)) * size_t(geometry.points.x) + size_t(i);
+    }
+    float at(int i, int j, int k) const { return values[index(i, j, k)]; }
+    // Keeps the buffer when the size does not grow.
+    void resize(const GridGeometry& g)
+    {
+        geometry = g;
+        values.resize(g.pointCount());
+    }
+};
+
+} // namespace strata

@@ -1,0 +1,94 @@
+// The density function of Strata: one source for the CPU (core/DensityKernel.cpp includes this file
+// inside a C++ class through a GLM prelude) and the GPU (shaders include it). Positive density is solid.
+//
+// Written in the common subset of GLSL 4.3 and C++20 with GLM: float literals carry an f suffix, no
+// swizzles, no `in`/`out` qualifiers, no implicit int/float conversions. The includer provides
+//   DensityUniforms u_density;                 the parameters (density_uniforms.glsl)
+//   vec4 strata_noise(int volume, vec3 p);     a trilinear, wrapping sample of noise volume 0..3
+//
+// The cascades preset follows GPU Gems 3, ch. 1 (Geiss, "Generating Complex Procedural Terrains Using
+// the GPU") as adapted in the seed report, section 2.4: pillars, a water channel, a strong negative outer
+// edge, a helix that turns the field with height, and shelves.
+
+vec3 strata_warp(vec3 p)
+{
+    vec3 q = p;
+    for (int i = 0; i < u_density.octaveCount; i++) {
+        vec4 o = u_density.octaves[i];
+        if (o.w == STRATA_TARGET_WARP) {
+            q += o.y * vec3(strata_noise(int(o.z), p * o.x));
+        }
+    }
+    return q;
+}
+
+float strata_detail(vec3 q)
+{
+    float f = 0.0f;
+    for (int i = 0; i < u_density.octaveCount; i++) {
+        vec4 o = u_density.octaves[i];
+        if (o.w == STRATA_TARGET_DENSITY) {
+            f += o.y * strata_noise(int(o.z), q * o.x).x;
+        }
+    }
+    return f;
+}
+
+float strata_sphere(vec3 q)
+{
+    vec3 c = vec3(u_density.centreRadius);
+    return u_density.centreRadius.w - length(q - c);
+}
+
+float strata_torus(vec3 q)
+{
+    vec3 d = q - vec3(u_density.centreRadius);
+    float ring = length(vec2(d.x, d.z)) - u_density.majorRadius;
+    return u_density.minorRadius - length(vec2(ring, d.y));
+}
+
+float strata_cascades(vec3 q)
+{
+    vec2 h = vec2(q.x, q.z);
+    float v = q.y;
+    float e = u_density.epsilon;
+    float f = 0.0f;
+    for (int k = 0; k < u_density.pillarCount; k++) {
+        vec4 pillar = u_density.pillars[k];
+        f += pillar.z * (1.0f / (length(h - vec2(pillar.x, pillar.y)) + e) - 1.0f);
+    }
+    float r = length(h) + e;
+    f -= u_density.channel * (1.0f / r - 3.0f);
+    f -= u_density.edge * pow(r, u_density.edgeExponent);
+    float turn = v * u_density.helixTwist;
+    f += dot(vec2(cos(turn), u_density.helixRatio * sin(turn)), h);
+    f += u_density.shelf * cos(v * u_density.shelfFrequency);
+    return f;
+}
+
+float strata_terrain(vec3 q)
+{
+    return (u_density.groundHeight - q.y) * u_density.groundStrength;
+}
+
+float strata_density(vec3 p)
+{
+    vec3 q = strata_warp(p);
+    float f;
+    if (u_density.preset == STRATA_PRESET_SPHERE) {
+        f = strata_sphere(q);
+    } else if (u_density.preset == STRATA_PRESET_TORUS) {
+        f = strata_torus(q);
+    } else if (u_density.preset == STRATA_PRESET_CASCADES) {
+        f = strata_cascades(q);
+    } else {
+        f = strata_terrain(q);
+    }
+    f += strata_detail(q);
+    if (u_density.floorEnabled != 0) {
+        // Geiss' hard floor: a ramp over a third of a unit below the floor height, on the unwarped
+        // height so the floor stays flat.
+        f += u_density.floorStrength * clamp((u_density.floorHeight - p.y) * 3.0f, 0.0f, 1.0f);
+    }
+    return f;
+}

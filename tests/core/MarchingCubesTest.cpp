@@ -1,0 +1,153 @@
+// The mesher must produce closed, consistently wound 2-manifolds of the right topology, on the surface,
+// with normals from the gradient, whatever the block size and thread count.
+
+#include "MarchingCubesMesher.h"
+#include "MarchingCubesTables.h"
+#include "TestFields.h"
+
+#include <gtest/gtest.h>
+#include <glm/glm.hpp>
+
+#include <bit>
+
+namespace strata {
+namespace {
+
+constexpr float kRadius = 0.8f;
+
+ScalarField sphere(int n)
+{
+    return test::sampleField(glm::ivec3(n), glm::vec3(-1), glm::vec3(1),
+                             [](glm::vec3 p) { return kRadius - glm::length(p); });
+}
+
+ScalarField torus(int n, float major = 0.6f, float minor = 0.25f)
+{
+    return test::sampleField(glm::ivec3(n), glm::vec3(-1), glm::vec3(1), [=](glm::vec3 p) {
+        const float ring = glm::length(glm::vec2(p.x, p.z)) - major;
+        return minor - glm::length(glm::vec2(ring, p.y));
+    });
+}
+
+TEST(MarchingCubesTables, EveryCrossedEdgeIsUsedAndComplementsAgree)
+{
+    const auto& t = mc::kTables;
+    for (int c = 0; c < 256; ++c) {
+        uint16_t crossed = 0;
+        for (int e = 0; e < 12; ++e) {
+            const bool a = (c >> mc::kEdgeCorners[size_t(e)][0]) & 1, b = (c >> mc::kEdgeCorners[size_t(e)][1]) & 1;
+            if (a != b) crossed = uint16_t(crossed | (1u << e));
+        }
+        EXPECT_EQ(t.edgeMask[size_t(c)], crossed) << "case " << c;
+        uint16_t used = 0;
+        ASSERT_LE(t.triangleCount[size_t(c)], mc::kMaxTriangles);
+        for (int k = 0; k < t.triangleCount[size_t(c)] * 3; ++k) used = uint16_t(used | (1u << t.triangles[size_t(c)][size_t(k)]));
+        EXPECT_EQ(used, crossed) << "case " << c << " must use exactly its crossed edges";
+        // Every loop of n crossed edges gives n - 2 triangles, so counts are popcount - 2 * loops.
+        EXPECT_EQ((std::popcount(unsigned(crossed)) - t.triangleCount[size_t(c)]) % 2, 0) << "case " << c;
+    }
+}
+
+TEST(MarchingCubesMesher, SphereIsAClosedManifoldOnTheSurface)
+{
+    const ScalarField f = sphere(64);
+    MarchingCubesMesher mesher;
+    const Mesh m = mesher.mesh(f, {2, 16});
+    ASSERT_GT(m.triangleCount(), 1000u);
+    const test::Topology t = test::topology(m);
+    EXPECT_EQ(t.boundaryEdges, 0u);
+    EXPECT_EQ(t.nonManifoldEdges, 0u);
+    EXPECT_EQ(t.inconsistentEdges, 0u) << "winding must be consistent";
+    EXPECT_EQ(t.degenerateTriangles, 0u);
+    EXPECT_EQ(t.eulerCharacteristic, 2);
+
+    const float voxel = f.geometry.spacing.x;
+    float worstDistance = 0, worstAngle = 0;
+    for (size_t v = 0; v < m.vertexCount(); ++v) {
+        const glm::vec3 p = m.positions[v];
+        worstDistance = std::max(worstDistance, std::abs(glm::length(p) - kRadius));
+        const float cosAngle = glm::dot(m.normals[v], glm::normalize(p));
+        worstAngle = std::max(worstAngle, glm::degrees(std::acos(std::min(1.0f, cosAngle))));
+    }
+    // Linear interpolation of a distance field along an edge errs by at most the edge's sagitta,
+    // h^2 / (8 R) ~ 0.005 voxel here; allow 5% of a voxel.
+    EXPECT_LT(worstDistance, 0.05f * voxel);
+    // Central differences of |p| are exact to O(h^2 / R^2): well under a degree at 40 voxels of radius.
+    EXPECT_LT(worstAngle, 2.0f);
+
+    // Front faces point outward: the geometric normal agrees with the vertex normals.
+    for (size_t i = 0; i < m.triangleCount(); ++i) {
+        const glm::vec3 a = m.positions[m.indices[i * 3]], b = m.positions[m.indices[i * 3 + 1]],
+                        c = m.positions[m.indices[i * 3 + 2]];
+        ASSERT_GT(glm::dot(glm::cross(b - a, c - a), a), 0.0f) << "triangle " << i << " is wound inward";
+    }
+}
+
+TEST(MarchingCubesMesher, TorusHasEulerCharacteristicZero)
+{
+    MarchingCubesMesher mesher;
+    const Mesh m = mesher.mesh(torus(72), {2, 20});
+    const test::Topology t = test::topology(m);
+    EXPECT_EQ(t.boundaryEdges, 0u);
+    EXPECT_EQ(t.nonManifoldEdges, 0u);
+    EXPECT_EQ(t.eulerCharacteristic, 0);
+}
+
+TEST(MarchingCubesMesher, TrianglesDoNotDependOnBlockSizeOrThreads)
+{
+    // A torus off-centre so block seams cut it in many places.
+    const ScalarField f = test::sampleField(glm::ivec3(61, 47, 53), glm::vec3(-1), glm::vec3(1), [](glm::vec3 p) {
+        const glm::vec3 q = p - glm::vec3(0.07f, -0.05f, 0.03f);
+        const float ring = glm::length(glm::vec2(q.x, q.z)) - 0.55f;
+        return 0.3f - glm::length(glm::vec2(ring, q.y)) + 0.05f * std::sin(9.0f * p.x) * std::cos(7.0f * p.z);
+    });
+    MarchingCubesMesher mesher;
+    const Mesh reference = mesher.mesh(f, {1, 1000}); // one block, one thread
+    const auto expected = test::canonicalTriangles(reference);
+    ASSERT_FALSE(expected.empty());
+    for (int blockCells : {5, 7, 16, 48}) {
+        for (int threads : {1, 2, 3}) {
+            const Mesh m = mesher.mesh(f, {threads, blockCells});
+            EXPECT_EQ(m.vertexCount(), reference.vertexCount()) << "block " << blockCells << ", threads " << threads;
+            EXPECT_EQ(test::canonicalTriangles(m), expected) << "block " << blockCells << ", threads " << threads;
+            const test::Topology t = test::topology(m);
+            EXPECT_EQ(t.boundaryEdges, 0u) << "unwelded seam, block " << blockCells;
+        }
+    }
+}
+
+TEST(MarchingCubesMesher, SurfaceOpenAtTheGridBoundaryIsOpenThere)
+{
+    // A plane y = 0.1 crossing the whole volume: a grid-sized sheet with a boundary but no inner holes.
+    const ScalarField f =
+        test::sampleField(glm::ivec3(20), glm::vec3(-1), glm::vec3(1), [](glm::vec3 p) { return 0.1f - p.y; });
+    MarchingCubesMesher mesher;
+    const Mesh m = mesher.mesh(f, {2, 6});
+    EXPECT_EQ(m.triangleCount(), size_t(19 * 19 * 2));
+    EXPECT_EQ(test::topology(m).eulerCharacteristic, 1) << "a disc";
+    for (const glm::vec3& n : m.normals) EXPECT_NEAR(n.y, 1.0f, 1e-5f);
+}
+
+TEST(MarchingCubesMesher, EmptyAndFullFieldsGiveNoTriangles)
+{
+    MarchingCubesMesher mesher;
+    EXPECT_TRUE(mesher.mesh(test::sampleField(glm::ivec3(9), glm::vec3(-1), glm::vec3(1), [](glm::vec3) { return -1.0f; })).empty());
+    EXPECT_TRUE(mesher.mesh(test::sampleField(glm::ivec3(9), glm::vec3(-1), glm::vec3(1), [](glm::vec3) { return 1.0f; })).empty());
+    ScalarField tooSmall;
+    tooSmall.resize(GridGeometry::spanning(glm::ivec3(1, 5, 5), glm::vec3(0), glm::vec3(1)));
+    EXPECT_TRUE(mesher.mesh(tooSmall).empty());
+}
+
+TEST(MarchingCubesMesher, ReusedMesherGivesTheSameMeshTwice)
+{
+    MarchingCubesMesher mesher;
+    Mesh m;
+    mesher.meshInto(sphere(40), {2, 8}, m);
+    const auto first = test::canonicalTriangles(m);
+    mesher.meshInto(torus(40), {2, 8}, m);
+    mesher.meshInto(sphere(40), {2, 8}, m);
+    EXPECT_EQ(test::canonicalTriangles(m), first);
+}
+
+} // namespace
+} // namespace strata
