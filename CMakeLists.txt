@@ -13,6 +13,12 @@ option(STRATA_WERROR "Treat warnings as errors" OFF)
 option(STRATA_BUILD_TESTS "Build the test suite" ON)
 option(STRATA_BUILD_BENCH "Build the benchmarks" ON)
 
+# x86-64-v2 (SSE4.2, 2009 on) lets the compiler use roundps and blends in the density and mesher loops
+# while still running on any x86-64 machine of the last fifteen years.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_options(-march=x86-64-v2)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")

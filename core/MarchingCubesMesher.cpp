@@ -265,11 +265,14 @@ Mesh MarchingCubesMesher::mesh(const ScalarField& field, const MeshOptions& opti
 
 MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOptions& options, Mesh& out)
 {
-    out.clear();
+    // No out.clear(): resize() below then only initialises what grows, every element is overwritten.
+    out.ao.clear();
     const GridGeometry& g = field.geometry;
     MeshStats stats;
-    if (g.points.x < 2 || g.points.y < 2 || g.points.z < 2 || field.values.size() != g.pointCount())
+    if (g.points.x < 2 || g.points.y < 2 || g.points.z < 2 || field.values.size() != g.pointCount()) {
+        out.clear();
         return stats;
+    }
     const FieldView f{field.values.data(),
                       g.points,
                       g.cells(),
@@ -307,7 +310,8 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
     }
     parallelFor(blockCount, options.threads, [&](size_t bi) {
         BlockWork& b = blocks[bi];
-        b.remap.assign(b.positions.size(), 0);
+        b.remap.resize(b.positions.size());
+        std::fill(b.remap.begin(), b.remap.end(), 0u);
         for (const auto& [local, key] : b.foreign) b.remap[local] = UINT32_MAX;
         uint32_t next = b.firstVertex;
         for (uint32_t& r : b.remap) r = r == UINT32_MAX ? UINT32_MAX : next++;

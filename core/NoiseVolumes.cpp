@@ -46,23 +46,20 @@ glm::vec4 NoiseVolumes::sample(int volume, glm::vec3 p) const
 {
     // GL_LINEAR: u = p * size - 0.5, blend the two texels around u, indices wrap (GL_REPEAT).
     const glm::vec3 u = p * float(kSide) - 0.5f;
-    const glm::vec3 f0 = glm::floor(u);
-    const glm::vec3 t = u - f0;
-    const int x0 = int(f0.x) & (kSide - 1), y0 = int(f0.y) & (kSide - 1), z0 = int(f0.z) & (kSide - 1);
+    // floor by truncation and correction: std::floor is a library call without SSE4.1.
+    auto ifloor = [](float x) { const int i = int(x); return i - int(float(i) > x); };
+    const glm::ivec3 f0(ifloor(u.x), ifloor(u.y), ifloor(u.z));
+    const glm::vec3 t = u - glm::vec3(f0);
+    const int x0 = f0.x & (kSide - 1), y0 = f0.y & (kSide - 1), z0 = f0.z & (kSide - 1);
     const int x1 = (x0 + 1) & (kSide - 1), y1 = (y0 + 1) & (kSide - 1), z1 = (z0 + 1) & (kSide - 1);
-    const float* d = data_[size_t(volume)].data();
-    auto at = [d](int x, int y, int z) { return d + ((z * kSide + y) * kSide + x) * 4; };
-    glm::vec4 r;
-    for (int c = 0; c < 4; ++c) {
-        const float c00 = at(x0, y0, z0)[c] + (at(x1, y0, z0)[c] - at(x0, y0, z0)[c]) * t.x;
-        const float c10 = at(x0, y1, z0)[c] + (at(x1, y1, z0)[c] - at(x0, y1, z0)[c]) * t.x;
-        const float c01 = at(x0, y0, z1)[c] + (at(x1, y0, z1)[c] - at(x0, y0, z1)[c]) * t.x;
-        const float c11 = at(x0, y1, z1)[c] + (at(x1, y1, z1)[c] - at(x0, y1, z1)[c]) * t.x;
-        const float c0 = c00 + (c10 - c00) * t.y;
-        const float c1 = c01 + (c11 - c01) * t.y;
-        r[c] = c0 + (c1 - c0) * t.z;
-    }
-    return r;
+    // Whole-texel (RGBA) lerps: the compiler keeps each in one SIMD register.
+    const glm::vec4* d = reinterpret_cast<const glm::vec4*>(data_[size_t(volume)].data());
+    auto at = [d](int x, int y, int z) { return d[(z * kSide + y) * kSide + x]; };
+    const glm::vec4 c00 = glm::mix(at(x0, y0, z0), at(x1, y0, z0), t.x);
+    const glm::vec4 c10 = glm::mix(at(x0, y1, z0), at(x1, y1, z0), t.x);
+    const glm::vec4 c01 = glm::mix(at(x0, y0, z1), at(x1, y0, z1), t.x);
+    const glm::vec4 c11 = glm::mix(at(x0, y1, z1), at(x1, y1, z1), t.x);
+    return glm::mix(glm::mix(c00, c10, t.y), glm::mix(c01, c11, t.y), t.z);
 }
 
 } // namespace strata

@@ -10,6 +10,7 @@
 #include <QByteArray>
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 #include <vector>
@@ -36,8 +37,9 @@ struct ProjectLoad {
     bool ok() const { return project.has_value(); }
 };
 
-// Reads and validates a project file. Relative texture paths resolve against the file's folder.
-ProjectLoad loadProject(const QString& path);
+// Reads and validates a project file, after applying command-line overrides ("key=value", see
+// applyOverride) to the document. Relative texture paths resolve against the file's folder.
+ProjectLoad loadProject(const QString& path, const QStringList& overrides = {});
 // The same from bytes already read (an image's metadata, a test); baseDir resolves relative paths.
 ProjectLoad parseProject(const QByteArray& json, const QString& baseDir);
 // The same from a parsed document (after command-line overrides were applied to it).

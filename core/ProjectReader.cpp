@@ -233,7 +233,7 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
     p.unknownKeys = unknownPart(root);
     collectUnknown(p.unknownKeys, QString(), result.warnings);
 
-    if (!result.errors.empty()) return result;
+    // Cross-field checks too, so one run reports every problem (fields that failed kept their defaults).
     for (Diagnostic& d : validateProject(p)) result.errors.push_back(std::move(d));
     // Triplanar slots naming no texture set render as the placeholder: worth a warning, not a refusal.
     QSet<QString> names;
@@ -299,7 +299,9 @@ double gridMemoryBytes(const GridSettings& g)
     return px * py * pz * 4.0 + py * pz * 12.0;
 }
 
-ProjectLoad parseProject(const QByteArray& bytes, const QString& baseDir)
+namespace {
+
+std::optional<QJsonObject> parseDocument(const QByteArray& bytes, std::vector<Diagnostic>& errors)
 {
     QJsonParseError err{};
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &err);
@@ -308,25 +310,41 @@ ProjectLoad parseProject(const QByteArray& bytes, const QString& baseDir)
         const QByteArray before = bytes.left(err.offset);
         const qsizetype line = before.count('\n') + 1;
         const qsizetype column = err.offset - (before.lastIndexOf('\n') + 1) + 1;
-        ProjectLoad r;
-        r.errors.push_back({QString(), QStringLiteral("not valid JSON at line %1, column %2: %3%4")
+        errors.push_back({QString(), QStringLiteral("not valid JSON at line %1, column %2: %3%4")
                                            .arg(line)
                                            .arg(column)
                                            .arg(err.errorString(),
                                                 err.offset >= bytes.size() - 1
                                                     ? QStringLiteral(" (the file looks truncated)")
                                                     : QString())});
-        return r;
+        return std::nullopt;
     }
     if (!doc.isObject()) {
-        ProjectLoad r;
-        r.errors.push_back({QString(), QStringLiteral("expected a JSON object at the top level")});
-        return r;
+        errors.push_back({QString(), QStringLiteral("expected a JSON object at the top level")});
+        return std::nullopt;
     }
-    return readProject(doc.object(), baseDir);
+    return doc.object();
 }
 
-ProjectLoad loadProject(const QString& path)
+ProjectLoad parseWithOverrides(const QByteArray& bytes, const QString& baseDir, const QStringList& overrides)
+{
+    ProjectLoad r;
+    std::optional<QJsonObject> root = parseDocument(bytes, r.errors);
+    if (!root) return r;
+    for (const QString& o : overrides)
+        if (auto error = applyOverride(*root, o)) r.errors.push_back({QString(), *error});
+    if (!r.errors.empty()) return r;
+    return readProject(*root, baseDir);
+}
+
+} // namespace
+
+ProjectLoad parseProject(const QByteArray& bytes, const QString& baseDir)
+{
+    return parseWithOverrides(bytes, baseDir, {});
+}
+
+ProjectLoad loadProject(const QString& path, const QStringList& overrides)
 {
     QFile file(path);
     ProjectLoad r;
@@ -340,7 +358,7 @@ ProjectLoad loadProject(const QString& path)
                                            .arg(kMaxProjectFileBytes / (1024 * 1024))});
         return r;
     }
-    return parseProject(file.readAll(), QFileInfo(path).absolutePath());
+    return parseWithOverrides(file.readAll(), QFileInfo(path).absolutePath(), overrides);
 }
 
 } // namespace strata

@@ -1,1 +1,11 @@
-# placeholder until this module lands
+# Bundled resources compiled into the binary: the default projects (so `strata` opens one wherever it
+# is installed).
+qt_add_library(strata_resources STATIC)
+qt_add_resources(strata_resources "projects"
+  PREFIX "/"
+  FILES
+    projects/cascades.strata.json
+    projects/sphere.strata.json
+    projects/torus.strata.json
+    projects/terrain.strata.json
+)

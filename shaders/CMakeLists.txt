@@ -1,1 +1,15 @@
-# placeholder until this module lands
+# Every GLSL file, embedded at build time under :/shaders/NAME. Shaders include shared snippets by name
+# (#include "colour.glsl"); render's ShaderProgram resolves them. The density function files are also
+# compiled as C++ by core (see core/DensityKernel.cpp), which reads them from this folder directly.
+qt_add_library(strata_shaders STATIC)
+qt_add_resources(strata_shaders "shaders"
+  PREFIX "/shaders"
+  FILES
+    background.frag
+    background.vert
+    colour.glsl
+    density.glsl
+    density_uniforms.glsl
+    mesh_preview.frag
+    mesh_preview.vert
+)

@@ -1,1 +1,11 @@
-# placeholder until this module lands
+# strata_ui: the main window, the viewport widget, (later) docks, undo commands, settings and dialogs.
+# Wires widgets to the project model and the renderers; holds no rendering or density math.
+add_library(strata_ui STATIC
+  MainWindow.cpp
+  StudioApp.cpp
+  TerrainRebuilder.cpp
+  TerrainViewport.cpp
+)
+target_include_directories(strata_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(strata_ui PUBLIC strata_render strata_core strata_resources
+  Qt6::Widgets Qt6::OpenGLWidgets PRIVATE strata_warnings)

@@ -1,0 +1,199 @@
+#include "CommandLine.h"
+
+#include "MeshExport.h"
+#include "ProjectFile.h"
+#include "TerrainBuilder.h"
+
+#include <QFileInfo>
+#include <QTextStream>
+
+#include <cstdio>
+
+namespace strata::app {
+namespace {
+
+// Exit codes: 0 success, 1 the input was refused (invalid project, unwritable output), 2 usage.
+constexpr int kExitInvalid = 1;
+constexpr int kExitUsage = 2;
+
+QTextStream& err()
+{
+    static QTextStream s(stderr);
+    return s;
+}
+QTextStream& out()
+{
+    static QTextStream s(stdout);
+    return s;
+}
+
+struct Options {
+    QString command;
+    QString project;
+    QString output;
+    QStringList overrides;
+    int threads = 0;
+    bool ambientOcclusion = true;
+};
+
+int usage(const QString& message)
+{
+    err() << "strata: " << message << "\nTry 'strata --help'.\n";
+    err().flush();
+    return kExitUsage;
+}
+
+std::optional<Options> parse(const QStringList& args, int& exitCode)
+{
+    Options o;
+    o.command = args.value(0);
+    for (qsizetype i = 1; i < args.size(); ++i) {
+        const QString& a = args[i];
+        auto value = [&](const char* name) -> std::optional<QString> {
+            if (i + 1 >= args.size()) {
+                exitCode = usage(QStringLiteral("%1 needs a value").arg(QLatin1String(name)));
+                return std::nullopt;
+            }
+            return args[++i];
+        };
+        if (a == QLatin1String("-o") || a == QLatin1String("--output")) {
+            auto v = value("-o");
+            if (!v) return std::nullopt;
+            o.output = *v;
+        } else if (a == QLatin1String("--set")) {
+            auto v = value("--set");
+            if (!v) return std::nullopt;
+            o.overrides << *v;
+        } else if (a.startsWith(QLatin1String("--set="))) {
+            o.overrides << a.mid(6);
+        } else if (a == QLatin1String("--threads")) {
+            auto v = value("--threads");
+            if (!v) return std::nullopt;
+            bool ok = false;
+            o.threads = v->toInt(&ok);
+            if (!ok || o.threads < 0 || o.threads > 1024) {
+                exitCode = usage(QStringLiteral("--threads: expected a whole number from 0 (all cores) to 1024, got '%1'").arg(*v));
+                return std::nullopt;
+            }
+        } else if (a == QLatin1String("--no-ao")) {
+            o.ambientOcclusion = false;
+        } else if (a.startsWith(QLatin1Char('-')) && a.size() > 1) {
+            exitCode = usage(QStringLiteral("%1: unknown option '%2'").arg(o.command, a));
+            return std::nullopt;
+        } else if (o.project.isEmpty()) {
+            o.project = a;
+        } else {
+            exitCode = usage(QStringLiteral("%1: unexpected argument '%2'").arg(o.command, a));
+            return std::nullopt;
+        }
+    }
+    if (o.project.isEmpty()) {
+        exitCode = usage(QStringLiteral("%1: which project? (strata %1 PROJECT ...)").arg(o.command));
+        return std::nullopt;
+    }
+    return o;
+}
+
+// Loads with overrides and prints every diagnostic as "FILE: path: message".
+std::optional<Project> load(const Options& o)
+{
+    const ProjectLoad r = loadProject(o.project, o.overrides);
+    for (const Diagnostic& w : r.warnings) err() << o.project << ": warning: " << w.toString() << "\n";
+    for (const Diagnostic& e : r.errors) err() << o.project << ": " << e.toString() << "\n";
+    err().flush();
+    return r.project;
+}
+
+int validate(const Options& o)
+{
+    if (!load(o)) return kExitInvalid;
+    out() << o.project << ": valid\n";
+    return 0;
+}
+
+int mesh(const Options& o)
+{
+    if (o.output.isEmpty()) return usage(QStringLiteral("mesh: where to? (strata mesh PROJECT -o FILE.obj|.ply)"));
+    if (!meshFormatForPath(o.output))
+        return usage(QStringLiteral("mesh: %1: unknown mesh format (use .obj or .ply)").arg(o.output));
+    std::optional<Project> p = load(o);
+    if (!p) return kExitInvalid;
+    if (!o.ambientOcclusion) p->ao.strength = 0.0f;
+    TerrainBuilder builder;
+    Mesh m;
+    const TerrainBuildStats s = builder.build(*p, m, o.threads);
+    if (auto error = writeMesh(m, o.output)) {
+        err() << "strata: " << *error << "\n";
+        return kExitInvalid;
+    }
+    out() << QStringLiteral("%1: %2 triangles, %3 vertices from %4 voxels in %5 blocks "
+                            "(density %6 ms, mesh %7 ms, ao %8 ms) -> %9\n")
+                 .arg(o.project)
+                 .arg(m.triangleCount())
+                 .arg(m.vertexCount())
+                 .arg(s.voxels)
+                 .arg(s.blocks)
+                 .arg(s.densityMs, 0, 'f', 1)
+                 .arg(s.meshMs, 0, 'f', 1)
+                 .arg(s.aoMs, 0, 'f', 1)
+                 .arg(o.output);
+    return 0;
+}
+
+} // namespace
+
+QString helpText()
+{
+    return QStringLiteral(
+        "Strata " STRATA_VERSION " - procedural terrain and parallax materials\n"
+        "\n"
+        "Usage:\n"
+        "  strata [PROJECT]                     open the studio (default: the bundled cascades project)\n"
+        "  strata validate PROJECT [--set K=V]  check a project file; prints every problem, exit 1 if any\n"
+        "  strata mesh PROJECT -o FILE.obj|.ply [--set K=V ...] [--threads N] [--no-ao]\n"
+        "                                       polygonise on the CPU and export positions, normals and\n"
+        "                                       ambient occlusion (OBJ: vertex colour, PLY: 'ao' property)\n"
+        "  strata --help | --version\n"
+        "\n"
+        "Options:\n"
+        "  --set KEY=VALUE   override a parameter before validation, e.g. --set density.shelf=3,\n"
+        "                    --set density.pillars[1].x=0.5, --set grid.boundsMin=-2,-4,-2\n"
+        "                    (every key: docs/project-format.md)\n"
+        "  -o, --output FILE the file to write\n"
+        "  --threads N       worker threads (0, the default: one per core)\n"
+        "  --no-ao           skip ambient occlusion (exported as 1)\n"
+        "\n"
+        "Exit status: 0 success, 1 invalid input or failed write, 2 usage error.\n"
+        "The subcommands need no display.\n");
+}
+
+bool isCommandLine(const QStringList& args)
+{
+    return args.size() > 1 || (args.size() == 1 && (args.first().startsWith(QLatin1Char('-')) ||
+                                                    args.first() == QLatin1String("validate") ||
+                                                    args.first() == QLatin1String("mesh") ||
+                                                    args.first() == QLatin1String("help")));
+}
+
+int runCommandLine(const QStringList& args)
+{
+    const QString first = args.value(0);
+    if (first == QLatin1String("--help") || first == QLatin1String("-h") || first == QLatin1String("help")) {
+        out() << helpText();
+        return 0;
+    }
+    if (first == QLatin1String("--version")) {
+        out() << "strata " STRATA_VERSION "\n";
+        return 0;
+    }
+    if (first != QLatin1String("validate") && first != QLatin1String("mesh")) {
+        if (first.startsWith(QLatin1Char('-'))) return usage(QStringLiteral("unknown option '%1'").arg(first));
+        return usage(QStringLiteral("unknown command '%1' (the studio opens one project: strata PROJECT)").arg(first));
+    }
+    int exitCode = 0;
+    const std::optional<Options> o = parse(args, exitCode);
+    if (!o) return exitCode;
+    return o->command == QLatin1String("validate") ? validate(*o) : mesh(*o);
+}
+
+} // namespace strata::app

@@ -1,0 +1,44 @@
+#version 430 core
+// Simple lighting for the foundation's preview: a sun (Lambert), a sky/ground hemisphere ambient scaled
+// by the vertex AO, a rock colour that turns mossy on upward faces, light distance fog. Output is
+// display-encoded sRGB here; the OCIO view transform replaces this encode when the colour pipeline lands.
+
+#include "colour.glsl"
+
+in vec3 v_position;
+in vec3 v_normal;
+in float v_ao;
+
+uniform vec3 u_eye;
+uniform vec3 u_sunDirection; // towards the sun
+uniform vec3 u_sunColour;    // colour * intensity
+uniform int u_debugView;     // 0 shaded, 1 normals, 2 ambient occlusion
+uniform float u_fogDensity;
+
+out vec4 o_colour;
+
+const vec3 kSkyColour = vec3(0.55, 0.68, 0.85);
+const vec3 kGroundColour = vec3(0.22, 0.19, 0.16);
+
+void main()
+{
+    vec3 n = normalize(v_normal);
+    if (!gl_FrontFacing) n = -n;
+    if (u_debugView == 1) {
+        o_colour = vec4(n * 0.5 + 0.5, 1.0);
+        return;
+    }
+    if (u_debugView == 2) {
+        o_colour = vec4(linearToSrgb(vec3(v_ao)), 1.0);
+        return;
+    }
+    vec3 rock = vec3(0.42, 0.36, 0.30);
+    vec3 moss = vec3(0.23, 0.32, 0.14);
+    vec3 albedo = mix(rock, moss, smoothstep(0.55, 0.85, n.y));
+    float sun = max(dot(n, normalize(u_sunDirection)), 0.0);
+    vec3 ambient = mix(kGroundColour, kSkyColour, n.y * 0.5 + 0.5) * 0.35;
+    vec3 lit = albedo * (u_sunColour * sun * (0.35 + 0.65 * v_ao) + ambient * v_ao);
+    float fog = 1.0 - exp(-u_fogDensity * length(v_position - u_eye));
+    lit = mix(lit, kSkyColour * 0.6, fog);
+    o_colour = vec4(linearToSrgb(lit / (1.0 + lit)), 1.0);
+}

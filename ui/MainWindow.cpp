@@ -1,0 +1,145 @@
+#include "MainWindow.h"
+
+#include "TerrainRebuilder.h"
+#include "TerrainViewport.h"
+
+#include "ProjectFile.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QLocale>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QStatusBar>
+
+namespace strata::ui {
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent)
+{
+    setObjectName(QStringLiteral("StrataMainWindow"));
+    viewport_ = new TerrainViewport(this);
+    setCentralWidget(viewport_);
+    rebuilder_ = new TerrainRebuilder(this);
+
+    meshLabel_ = new QLabel(tr("No project"), this);
+    mesherLabel_ = new QLabel(tr("CPU mesher"), this);
+    mesherLabel_->setToolTip(tr("The terrain is polygonised on the CPU; the GPU mesher arrives with the terrain renderer."));
+    busy_ = new QProgressBar(this);
+    busy_->setRange(0, 0); // indeterminate: a build has no meaningful percentage
+    busy_->setMaximumWidth(120);
+    busy_->setFormat(tr("Meshing"));
+    busy_->setVisible(false);
+    statusBar()->addWidget(meshLabel_, 1);
+    statusBar()->addPermanentWidget(busy_);
+    statusBar()->addPermanentWidget(mesherLabel_);
+
+    connect(rebuilder_, &TerrainRebuilder::started, this, [this] { busy_->setVisible(true); });
+    connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
+    connect(viewport_, &TerrainViewport::glFailed, this, &MainWindow::showGlFailure);
+    connect(viewport_, &TerrainViewport::cameraChanged, this, [this](const CameraSettings& c) { project_.camera = c; });
+    createMenus();
+    setWindowTitle(tr("Strata"));
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* open = file->addAction(tr("&Open..."), this, [this] {
+        const QString dir = path_.startsWith(QLatin1Char(':')) ? QString() : QFileInfo(path_).absolutePath();
+        const QString p = QFileDialog::getOpenFileName(this, tr("Open Project"), dir,
+                                                       tr("Strata projects (*.json);;All files (*)"));
+        if (!p.isEmpty()) openProject(p);
+    });
+    open->setShortcut(QKeySequence::Open);
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QAction* frame = view->addAction(tr("&Frame All"), viewport_, &TerrainViewport::frameAll);
+    frame->setObjectName(QStringLiteral("actionFrameAll"));
+    frame->setShortcut(Qt::Key_F);
+    view->addAction(tr("&Reset Camera"), this, [this] { viewport_->setCamera(Project::defaults().camera); });
+    view->addSeparator();
+    auto* group = new QActionGroup(this);
+    const std::pair<QString, DebugView> modes[] = {{tr("&Shaded"), DebugView::Shaded},
+                                                   {tr("&Normals as Colour"), DebugView::Normals},
+                                                   {tr("&Ambient Occlusion Only"), DebugView::AmbientOcclusion}};
+    int key = Qt::Key_1;
+    for (const auto& [label, mode] : modes) {
+        QAction* a = view->addAction(label);
+        a->setCheckable(true);
+        a->setChecked(mode == DebugView::Shaded);
+        a->setShortcut(QKeySequence(Qt::ALT | Qt::Key(key++)));
+        group->addAction(a);
+        const DebugView m = mode;
+        connect(a, &QAction::triggered, this, [this, m] {
+            project_.view.debug = m;
+            viewport_->setDebugView(m);
+        });
+    }
+}
+
+bool MainWindow::openProject(const QString& path)
+{
+    const ProjectLoad r = loadProject(path);
+    if (!r.ok()) {
+        QStringList lines;
+        for (const Diagnostic& e : r.errors) lines << e.toString();
+        QMessageBox box(QMessageBox::Warning, tr("Cannot open project"),
+                        tr("%1 could not be opened:").arg(QFileInfo(path).fileName()), QMessageBox::Ok, this);
+        box.setDetailedText(lines.join(QLatin1Char('\n')));
+        box.setInformativeText(lines.mid(0, 5).join(QLatin1Char('\n')));
+        box.setObjectName(QStringLiteral("openErrorBox"));
+        if (qEnvironmentVariableIsSet("STRATA_NO_DIALOGS")) statusBar()->showMessage(lines.join(QStringLiteral("; ")));
+        else box.exec();
+        return false;
+    }
+    project_ = *r.project;
+    path_ = path;
+    setWindowTitle(tr("%1 - Strata").arg(QFileInfo(path).fileName()));
+    viewport_->setCamera(project_.camera);
+    viewport_->setLight(project_.light);
+    viewport_->setDebugView(project_.view.debug);
+    viewport_->setFallbackBounds(project_.grid.boundsMin, project_.grid.boundsMax);
+    meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));
+    for (const Diagnostic& w : r.warnings) statusBar()->showMessage(tr("Warning: %1").arg(w.toString()), 8000);
+    rebuilder_->request(project_);
+    return true;
+}
+
+void MainWindow::onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats)
+{
+    busy_->setVisible(rebuilder_->busy());
+    const QLocale locale;
+    meshLabel_->setText(tr("%1 triangles  |  %2 vertices  |  %3 voxels in %4 blocks  |  built in %5 ms "
+                           "(density %6, mesh %7, AO %8)")
+                            .arg(locale.toString(qulonglong(mesh->triangleCount())),
+                                 locale.toString(qulonglong(mesh->vertexCount())),
+                                 locale.toString(qulonglong(stats.voxels)), QString::number(stats.blocks))
+                            .arg(stats.totalMs(), 0, 'f', 0)
+                            .arg(stats.densityMs, 0, 'f', 0)
+                            .arg(stats.meshMs, 0, 'f', 0)
+                            .arg(stats.aoMs, 0, 'f', 0));
+    viewport_->setMesh(std::move(mesh));
+}
+
+QString MainWindow::meshStatus() const { return meshLabel_->text(); }
+
+void MainWindow::showGlFailure(const QString& message)
+{
+    mesherLabel_->setText(tr("OpenGL unavailable"));
+    statusBar()->showMessage(message);
+    if (!qEnvironmentVariableIsSet("STRATA_NO_DIALOGS"))
+        QMessageBox::critical(this, tr("OpenGL"), message);
+}
+
+} // namespace strata::ui

@@ -1,0 +1,54 @@
+#pragma once
+// The studio's main window: the viewport, the menus and the status bar with the mesh statistics.
+// Edits and docks arrive with the editor issue; this window opens a project and shows its terrain.
+
+#include "Project.h"
+#include "TerrainBuilder.h"
+
+#include <QMainWindow>
+
+#include <memory>
+
+class QLabel;
+class QProgressBar;
+
+namespace strata {
+struct Mesh;
+}
+
+namespace strata::ui {
+
+class TerrainRebuilder;
+class TerrainViewport;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Loads, validates and shows a project; on failure shows every problem and keeps the current one.
+    bool openProject(const QString& path);
+
+    const Project& project() const { return project_; }
+    const QString& projectPath() const { return path_; }
+    TerrainViewport* viewport() const { return viewport_; }
+    // The statistics text of the status bar (tests read it).
+    QString meshStatus() const;
+
+private:
+    void createMenus();
+    void onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats);
+    void showGlFailure(const QString& message);
+
+    Project project_;
+    QString path_;
+    TerrainViewport* viewport_ = nullptr;
+    TerrainRebuilder* rebuilder_ = nullptr;
+    QLabel* meshLabel_ = nullptr;
+    QLabel* mesherLabel_ = nullptr;
+    QProgressBar* busy_ = nullptr;
+    bool frameWhenBuilt_ = false;
+};
+
+} // namespace strata::ui

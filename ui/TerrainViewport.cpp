@@ -1,0 +1,157 @@
+// libepoxy first: it must precede the GL headers Qt's includes bring.
+#include "MeshPreviewRenderer.h"
+
+#include "TerrainViewport.h"
+
+#include "OrbitCamera.h"
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+
+#include <algorithm>
+
+namespace strata::ui {
+namespace {
+// Degrees of orbit per pixel of drag: a 1000-pixel drag turns the view about 1.4 times, as in Blender.
+constexpr float kOrbitDegreesPerPixel = 0.5f;
+} // namespace
+
+TerrainViewport::TerrainViewport(QWidget* parent)
+    : QOpenGLWidget(parent)
+    , renderer_(std::make_unique<render::MeshPreviewRenderer>())
+{
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(320, 240);
+}
+
+TerrainViewport::~TerrainViewport() { releaseGl(); }
+
+void TerrainViewport::releaseGl()
+{
+    if (!glReady_) return;
+    makeCurrent();
+    renderer_->release();
+    doneCurrent();
+    glReady_ = false;
+}
+
+void TerrainViewport::initializeGL()
+{
+    // Free GL objects while the context still exists (it can go before the widget does).
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &TerrainViewport::releaseGl, Qt::UniqueConnection);
+    if (!renderer_->initialize()) {
+        glError_ = QString::fromStdString(renderer_->error());
+        Q_EMIT glFailed(glError_);
+        return;
+    }
+    glReady_ = true;
+    meshDirty_ = mesh_ != nullptr;
+}
+
+void TerrainViewport::paintGL()
+{
+    if (!glReady_) {
+        // A visible failure, never a black widget: magenta, with the message in the status bar.
+        glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+        glClearColor(0.6f, 0.0f, 0.6f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        return;
+    }
+    if (meshDirty_ && mesh_) {
+        renderer_->upload(*mesh_);
+        meshDirty_ = false;
+    }
+    const qreal dpr = devicePixelRatioF();
+    render::PreviewFrame f;
+    f.camera = camera_;
+    f.light = light_;
+    f.debug = debug_;
+    f.width = int(width() * dpr);
+    f.height = int(height() * dpr);
+    f.framebuffer = defaultFramebufferObject();
+    renderer_->render(f);
+}
+
+void TerrainViewport::setMesh(std::shared_ptr<const Mesh> mesh)
+{
+    mesh_ = std::move(mesh);
+    meshDirty_ = true;
+    update();
+}
+
+void TerrainViewport::setCamera(const CameraSettings& camera)
+{
+    camera_ = camera;
+    update();
+}
+
+void TerrainViewport::setLight(const LightSettings& light)
+{
+    light_ = light;
+    update();
+}
+
+void TerrainViewport::setDebugView(DebugView view)
+{
+    debug_ = view;
+    update();
+}
+
+void TerrainViewport::setFallbackBounds(glm::vec3 lo, glm::vec3 hi)
+{
+    boundsLo_ = lo;
+    boundsHi_ = hi;
+}
+
+void TerrainViewport::frameAll()
+{
+    glm::vec3 lo = boundsLo_, hi = boundsHi_;
+    if (mesh_ && !mesh_->positions.empty()) {
+        lo = hi = mesh_->positions.front();
+        for (const glm::vec3& p : mesh_->positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+    }
+    CameraSettings c = camera_;
+    OrbitCamera::frame(c, lo, hi, float(width()) / float(std::max(height(), 1)));
+    changeCamera(c);
+}
+
+void TerrainViewport::changeCamera(const CameraSettings& c)
+{
+    camera_ = c;
+    update();
+    Q_EMIT cameraChanged(camera_);
+}
+
+void TerrainViewport::mousePressEvent(QMouseEvent* e)
+{
+    lastMouse_ = e->position().toPoint();
+    dragging_ = e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton;
+}
+
+void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
+{
+    if (!dragging_) return;
+    const QPoint p = e->position().toPoint();
+    const QPoint d = p - lastMouse_;
+    lastMouse_ = p;
+    CameraSettings c = camera_;
+    const bool pan = (e->buttons() & Qt::MiddleButton) || (e->modifiers() & Qt::ShiftModifier);
+    if (pan) OrbitCamera::pan(c, float(d.x()), float(d.y()), float(height()));
+    else OrbitCamera::orbit(c, -float(d.x()) * kOrbitDegreesPerPixel, float(d.y()) * kOrbitDegreesPerPixel);
+    changeCamera(c);
+}
+
+void TerrainViewport::mouseReleaseEvent(QMouseEvent*) { dragging_ = false; }
+
+void TerrainViewport::wheelEvent(QWheelEvent* e)
+{
+    CameraSettings c = camera_;
+    OrbitCamera::zoom(c, float(e->angleDelta().y()) / 120.0f);
+    changeCamera(c);
+}
+
+} // namespace strata::ui

@@ -1,0 +1,68 @@
+#pragma once
+// The OpenGL viewport: hands render its framebuffer and an orbit camera driven Blender-style
+// (drag: orbit, shift-drag or middle-drag: pan, wheel: zoom; the window binds F to frameAll()).
+
+#include "Mesh.h"
+#include "ProjectSettings.h"
+
+#include <QOpenGLWidget>
+
+#include <glm/vec3.hpp>
+
+#include <memory>
+
+namespace strata::render {
+class MeshPreviewRenderer; // behind a pointer: its header brings libepoxy, which must precede Qt's GL headers
+}
+
+namespace strata::ui {
+
+class TerrainViewport : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    explicit TerrainViewport(QWidget* parent = nullptr);
+    ~TerrainViewport() override;
+
+    void setMesh(std::shared_ptr<const Mesh> mesh);
+    void setCamera(const CameraSettings& camera);
+    const CameraSettings& camera() const { return camera_; }
+    void setLight(const LightSettings& light);
+    void setDebugView(DebugView view);
+    DebugView debugView() const { return debug_; }
+    // Targets the mesh's bounds (the grid's when there is no mesh).
+    void frameAll();
+    void setFallbackBounds(glm::vec3 lo, glm::vec3 hi);
+
+    // Empty while GL works; the reason otherwise (version too old, shader failure).
+    const QString& glError() const { return glError_; }
+
+Q_SIGNALS:
+    void cameraChanged(const strata::CameraSettings& camera);
+    void glFailed(const QString& message);
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* e) override;
+    void mouseMoveEvent(QMouseEvent* e) override;
+    void mouseReleaseEvent(QMouseEvent* e) override;
+    void wheelEvent(QWheelEvent* e) override;
+
+private:
+    void releaseGl();
+    void changeCamera(const CameraSettings& c);
+
+    std::unique_ptr<render::MeshPreviewRenderer> renderer_;
+    std::shared_ptr<const Mesh> mesh_;
+    bool meshDirty_ = false;
+    bool glReady_ = false;
+    QString glError_;
+    CameraSettings camera_;
+    LightSettings light_;
+    DebugView debug_ = DebugView::Shaded;
+    glm::vec3 boundsLo_{-1.0f}, boundsHi_{1.0f};
+    QPoint lastMouse_;
+    bool dragging_ = false;
+};
+
+} // namespace strata::ui
