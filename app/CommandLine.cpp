@@ -1,6 +1,7 @@
 #include "CommandLine.h"
 
 #include "MeshExport.h"
+#include "ParamReference.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
 
@@ -153,6 +154,7 @@ QString helpText()
         "  strata mesh PROJECT -o FILE.obj|.ply [--set K=V ...] [--threads N] [--no-ao]\n"
         "                                       polygonise on the CPU and export positions, normals and\n"
         "                                       ambient occlusion (OBJ: vertex colour, PLY: 'ao' property)\n"
+        "  strata help params                   every project parameter: type, default, range, meaning\n"
         "  strata --help | --version\n"
         "\n"
         "Options:\n"
@@ -178,6 +180,10 @@ bool isCommandLine(const QStringList& args)
 int runCommandLine(const QStringList& args)
 {
     const QString first = args.value(0);
+    if (first == QLatin1String("help") && args.value(1) == QLatin1String("params")) {
+        out() << paramReferenceMarkdown();
+        return 0;
+    }
     if (first == QLatin1String("--help") || first == QLatin1String("-h") || first == QLatin1String("help")) {
         out() << helpText();
         return 0;

@@ -61,7 +61,7 @@ void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& dens
                 }
                 for (int i = 0; i < kLongSamples && !blocked; ++i) {
                     const float t = shortReach + (longReach - shortReach) * float(i + 1) / float(kLongSamples);
-                    blocked = local(p + d * t) > 0.0f;
+                    blocked = sampleField(field, local, p + d * t) > 0.0f;
                 }
                 open += blocked ? 0 : 1;
             }

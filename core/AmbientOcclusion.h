@@ -1,8 +1,14 @@
 #pragma once
 // Per-vertex ambient occlusion by rays through the density, after GPU Gems 3 ch. 1 (Geiss): a fixed set of
-// well-spread directions; along each, short-range samples of the sampled field close to the surface and
-// long-range samples of the density function further out. A ray is blocked by the first solid sample
-// (Geiss' saturate(density * -9999 + 1)); the vertex's openness is the fraction of rays that escape.
+// well-spread directions; along each, short-range samples close to the surface and long-range samples
+// further out. A ray is blocked by the first solid sample (Geiss' saturate(density * -9999 + 1)); the
+// vertex's openness is the fraction of rays that escape.
+//
+// Geiss takes long-range samples from the density function because a GPU block's texture holds only the
+// block and a margin. The CPU has the whole volume sampled, so inside it both ranges read the sampled
+// field (trilinear: exact at grid points, within the mesher's own resolution elsewhere) and only samples
+// outside the volume evaluate the function; on the default project that is ~10x faster than evaluating
+// the function for every long-range sample (docs/benchmarks.md).
 
 #include "DensityKernel.h"
 #include "Mesh.h"

@@ -9,6 +9,7 @@ add_library(strata_core STATIC
   MeshExport.cpp
   NoiseVolumes.cpp
   OrbitCamera.cpp
+  ParamReference.cpp
   ParamTable.cpp
   Project.cpp
   ProjectReader.cpp
