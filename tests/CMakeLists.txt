@@ -21,3 +21,21 @@ gtest_discover_tests(strata_core_tests DISCOVERY_TIMEOUT 60)
 if(STRATA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# The strata binary run as a user runs it (no DISPLAY).
+add_executable(strata_cli_tests cli/CliTest.cpp)
+target_link_libraries(strata_cli_tests PRIVATE Qt6::Core GTest::gtest GTest::gtest_main)
+target_compile_definitions(strata_cli_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  STRATA_BINARY="$<TARGET_FILE:strata>")
+add_dependencies(strata_cli_tests strata)
+gtest_discover_tests(strata_cli_tests DISCOVERY_TIMEOUT 60)
+
+# GUI tests drive the real main window; they need an X server, so ctest starts a private Xvfb
+# (Qt's offscreen platform has no working core-profile GL, see DESIGN.md).
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_executable(strata_gui_tests gui/MainWindowTest.cpp)
+target_link_libraries(strata_gui_tests PRIVATE strata_ui Qt6::Test)
+target_compile_definitions(strata_gui_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME gui.MainWindow
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:strata_gui_tests>)
+set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")

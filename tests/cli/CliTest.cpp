@@ -1,0 +1,111 @@
+// The strata binary's headless subcommands, run as a user runs them: with no DISPLAY.
+
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct CommandResult {
+    int exitCode = -1;
+    QString out, err;
+};
+
+CommandResult strata(const QStringList& args)
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove("DISPLAY");
+    env.remove("WAYLAND_DISPLAY");
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(STRATA_BINARY), args);
+    p.waitForFinished(120000);
+    CommandResult r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1000;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+const QString kCascades = QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json");
+const QString kSphere = QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json");
+
+TEST(Cli, HelpAndVersion)
+{
+    const CommandResult help = strata({"--help"});
+    EXPECT_EQ(help.exitCode, 0);
+    for (const char* word : {"validate", "mesh", "--set", "--threads", "help params"})
+        EXPECT_TRUE(help.out.contains(QLatin1String(word))) << word;
+    const CommandResult version = strata({"--version"});
+    EXPECT_EQ(version.exitCode, 0);
+    EXPECT_TRUE(version.out.startsWith("strata 0.")) << version.out.toStdString();
+    const CommandResult params = strata({"help", "params"});
+    EXPECT_EQ(params.exitCode, 0);
+    EXPECT_TRUE(params.out.contains("`density.shelf`"));
+}
+
+TEST(Cli, ValidateAcceptsTheBundledProjectsAndListsEveryProblem)
+{
+    for (const char* name : {"cascades", "sphere", "torus", "terrain"}) {
+        const CommandResult r = strata({"validate", QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/%1.strata.json").arg(QLatin1String(name))});
+        EXPECT_EQ(r.exitCode, 0) << name << r.err.toStdString();
+        EXPECT_TRUE(r.out.contains("valid"));
+    }
+    const CommandResult bad = strata({"validate", kCascades, "--set", "density.shelf=abc", "--set", "camera.fovY=500"});
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_TRUE(bad.err.contains(kCascades + ": density.shelf: expected a number, got \"abc\"")) << bad.err.toStdString();
+    EXPECT_TRUE(bad.err.contains("camera.fovY: expected a number in [5, 120], got 500"));
+    const CommandResult missing = strata({"validate", "/nonexistent/p.json"});
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_TRUE(missing.err.contains("/nonexistent/p.json: cannot open"));
+}
+
+TEST(Cli, UsageErrorsExitTwo)
+{
+    EXPECT_EQ(strata({"validate"}).exitCode, 2);
+    EXPECT_EQ(strata({"mesh", kSphere}).exitCode, 2) << "no output";
+    const CommandResult fmt = strata({"mesh", kSphere, "-o", "/tmp/x.stl"});
+    EXPECT_EQ(fmt.exitCode, 2);
+    EXPECT_TRUE(fmt.err.contains("unknown mesh format"));
+    EXPECT_EQ(strata({"mesh", kSphere, "-o"}).exitCode, 2);
+    EXPECT_EQ(strata({"frobnicate", kSphere}).exitCode, 2);
+    EXPECT_EQ(strata({"--bogus"}).exitCode, 2);
+    EXPECT_EQ(strata({"mesh", kSphere, "-o", "/tmp/x.obj", "--threads", "many"}).exitCode, 2);
+}
+
+TEST(Cli, MeshWritesObjAndPlyWithOverrides)
+{
+    QTemporaryDir dir;
+    const QString obj = dir.filePath("sphere.obj");
+    const CommandResult r = strata({"mesh", kSphere, "-o", obj, "--set", "density.radius=0.5"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains("triangles"));
+    QFile f(obj);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = f.readAll().split('\n');
+    double maxRadius = 0;
+    int vertices = 0;
+    for (const QByteArray& l : lines) {
+        if (!l.startsWith("v ")) continue;
+        const QList<QByteArray> parts = l.split(' ');
+        const double x = parts[1].toDouble(), y = parts[2].toDouble(), z = parts[3].toDouble();
+        maxRadius = std::max(maxRadius, std::sqrt(x * x + y * y + z * z));
+        ++vertices;
+    }
+    EXPECT_GT(vertices, 1000);
+    EXPECT_NEAR(maxRadius, 0.5, 0.01) << "--set density.radius=0.5 took effect";
+
+    const QString ply = dir.filePath("sphere.ply");
+    ASSERT_EQ(strata({"mesh", kSphere, "-o", ply, "--no-ao", "--threads", "1"}).exitCode, 0);
+    QFile p(ply);
+    ASSERT_TRUE(p.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(p.read(64).startsWith("ply\nformat binary_little_endian 1.0"));
+
+    const CommandResult unwritable = strata({"mesh", kSphere, "-o", "/nonexistent/dir/out.obj"});
+    EXPECT_EQ(unwritable.exitCode, 1);
+    EXPECT_TRUE(unwritable.err.contains("/nonexistent/dir/out.obj"));
+}
+
+} // namespace

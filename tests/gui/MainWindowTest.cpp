@@ -1,0 +1,116 @@
+// The real main window under Xvfb: it opens a project, meshes it off the GUI thread, shows the terrain
+// and its statistics, and the orbit camera responds to the mouse and to F.
+
+#include "MainWindow.h"
+#include "StudioApp.h"
+#include "TerrainViewport.h"
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QMenuBar>
+#include <QStatusBar>
+#include <QtTest>
+
+using strata::ui::MainWindow;
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void initTestCase() { qputenv("STRATA_NO_DIALOGS", "1"); }
+
+    void opensMeshesAndDrawsTheProject()
+    {
+        MainWindow w;
+        w.resize(900, 600);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QElapsedTimer opening;
+        opening.start();
+        QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json")));
+        // Meshing runs off the GUI thread: openProject returns at once and the window keeps painting.
+        QVERIFY2(opening.elapsed() < 1000, "openProject must not block on meshing");
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("triangles")), 30000);
+        QVERIFY(w.windowTitle().contains(QLatin1String("sphere.strata.json")));
+
+        QTRY_VERIFY(w.viewport()->glError().isEmpty());
+        const QImage frame = w.viewport()->grabFramebuffer();
+        const QColor centre = frame.pixelColor(frame.width() / 2, frame.height() / 2);
+        const QColor corner = frame.pixelColor(4, 4);
+        // The sphere fills the centre; the corner is the sky gradient.
+        QVERIFY2(qAbs(centre.red() - corner.red()) + qAbs(centre.green() - corner.green()) +
+                         qAbs(centre.blue() - corner.blue()) > 60,
+                 "the terrain is drawn over the background");
+    }
+
+    void orbitPanZoomAndFrame()
+    {
+        MainWindow w;
+        w.resize(900, 600);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json")));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("triangles")), 30000);
+        strata::ui::TerrainViewport* v = w.viewport();
+        const strata::CameraSettings before = v->camera();
+
+        const QPoint c = v->rect().center();
+        QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, c);
+        QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(60, 20)), v->mapToGlobal(QPointF(c + QPoint(60, 20))),
+                         Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(v, &move);
+        QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, c + QPoint(60, 20));
+        QVERIFY(v->camera().yaw != before.yaw);
+        QVERIFY(v->camera().pitch > before.pitch);
+        QCOMPARE(w.project().camera.yaw, v->camera().yaw); // the project follows the viewport
+
+        const strata::CameraSettings orbited = v->camera();
+        QMouseEvent pan(QEvent::MouseMove, QPointF(c + QPoint(100, 20)), v->mapToGlobal(QPointF(c + QPoint(100, 20))),
+                        Qt::NoButton, Qt::LeftButton, Qt::ShiftModifier);
+        QTest::mousePress(v, Qt::LeftButton, Qt::ShiftModifier, c + QPoint(60, 20));
+        QApplication::sendEvent(v, &pan);
+        QVERIFY(v->camera().target != orbited.target);
+        QCOMPARE(v->camera().yaw, orbited.yaw);
+
+        const float d = v->camera().distance;
+        QWheelEvent wheel(QPointF(c), v->mapToGlobal(QPointF(c)), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(v, &wheel);
+        QVERIFY(v->camera().distance < d);
+
+        // F frames the mesh: the target returns to the sphere's centre.
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        v->setFocus();
+        QTest::keyClick(v, Qt::Key_F);
+        QVERIFY(glm::length(v->camera().target) < 0.02f);
+        QVERIFY(v->camera().distance > 1.0f && v->camera().distance < 5.0f);
+    }
+
+    void invalidProjectKeepsTheCurrentOne()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/torus.strata.json")));
+        QVERIFY(!w.openProject(QStringLiteral("/nonexistent/broken.json")));
+        QVERIFY(w.projectPath().endsWith(QLatin1String("torus.strata.json")));
+        QVERIFY(w.statusBar()->currentMessage().contains(QLatin1String("cannot open")));
+    }
+
+    void opensTheBundledDefaultFromResources()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openProject(QString::fromLatin1(strata::ui::kBundledDefaultProject)));
+        QCOMPARE(w.project().density.preset, strata::DensityPreset::Cascades);
+    }
+};
+
+int main(int argc, char** argv)
+{
+    strata::ui::setDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    MainWindowTest t;
+    return QTest::qExec(&t, argc, argv);
+}
+
+#include "MainWindowTest.moc"
