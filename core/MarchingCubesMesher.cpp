@@ -14,7 +14,7 @@ namespace strata {
 namespace {
 
 // Where a row of samples (fixed j, k) changes sign along x: the first and one past the last cell whose
-// x-edge is crossed, and the solidity of the row's two ends. Rows with no crossing have first = cellsX,
+// x-edge is crossed, and the solidity of the row's two ends. Rows with no crossing have first = cells,
 // last = 0. As in Flying Edges (Schroeder et al. 2015), cells of a row of cells outside the union of its
 // four rows' spans are inactive when each side's ends agree, which skips empty space cheaply.
 struct RowSpan {
@@ -55,7 +55,8 @@ struct EdgeCache {
     }
 };
 
-struct BlockWork {
+// Cache-line aligned: two threads push into neighbouring blocks, whose vector headers must not share a line.
+struct alignas(64) BlockWork {
     glm::ivec3 c0, c1; // cells [c0, c1)
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
@@ -63,6 +64,7 @@ struct BlockWork {
     std::vector<std::pair<uint64_t, uint32_t>> shared;  // edge key -> local index, owned, on a low face
     std::vector<std::pair<uint32_t, uint64_t>> foreign; // local index -> edge key owned by a neighbour
     std::vector<uint32_t> remap;                        // local index -> global index
+    std::vector<RowSpan> rows;                          // this block's rows of samples
     std::array<EdgeCache, 2> xEdges, yEdges;            // by z slice parity
     EdgeCache zEdges;
     uint32_t firstVertex = 0; // global numbers [firstVertex, firstVertex + owned) are this block's
@@ -79,17 +81,23 @@ struct FieldView {
 
     size_t index(int i, int j, int k) const { return size_t(k) * stride[2] + size_t(j) * stride[1] + size_t(i); }
 
+    glm::vec3 halfInverseSpacing; // central differences multiply, never divide (divss is slow)
+
     // Central differences inside, one-sided on the boundary, per world unit.
     glm::vec3 gradient(int i, int j, int k) const
     {
-        const int p[3] = {i, j, k};
         const size_t at = index(i, j, k);
+        if (i > 0 && j > 0 && k > 0 && i < points.x - 1 && j < points.y - 1 && k < points.z - 1)
+            return glm::vec3(v[at + 1] - v[at - 1], v[at + stride[1]] - v[at - stride[1]],
+                             v[at + stride[2]] - v[at - stride[2]]) *
+                   halfInverseSpacing;
+        const int p[3] = {i, j, k};
         glm::vec3 g;
         for (int a = 0; a < 3; ++a) {
             const bool lo = p[a] > 0, hi = p[a] < points[a] - 1;
             const float fp = hi ? v[at + stride[size_t(a)]] : v[at];
             const float fm = lo ? v[at - stride[size_t(a)]] : v[at];
-            g[a] = (fp - fm) / (spacing[a] * float(int(lo) + int(hi)));
+            g[a] = (fp - fm) * halfInverseSpacing[a] * (lo && hi ? 1.0f : 2.0f);
         }
         return g;
     }
@@ -114,8 +122,8 @@ uint32_t makeVertex(const FieldView& f, BlockWork& b, const glm::ivec3& p, int a
     q[axis] += 1;
     b.positions.push_back(f.origin + f.spacing * (glm::vec3(p) + offset));
     const glm::vec3 g = glm::mix(f.gradient(p.x, p.y, p.z), f.gradient(q.x, q.y, q.z), t);
-    const float len = glm::length(g);
-    b.normals.push_back(len > 0.0f ? -g / len : glm::vec3(0.0f, 1.0f, 0.0f));
+    const float len2 = glm::dot(g, g);
+    b.normals.push_back(len2 > 0.0f ? g * (-1.0f / std::sqrt(len2)) : glm::vec3(0.0f, 1.0f, 0.0f));
     const uint32_t local = uint32_t(b.positions.size() - 1);
 
     // Ownership: the block holding the edge's lower end point owns it. Only the two axes across the
@@ -132,39 +140,39 @@ uint32_t makeVertex(const FieldView& f, BlockWork& b, const glm::ivec3& p, int a
     return local;
 }
 
-void scanRows(const FieldView& f, std::vector<RowSpan>& rows, int threads)
+// The spans of a block's rows of samples, in block-local cell coordinates. Scanning per block rather
+// than per whole row keeps the samples in cache for the meshing that follows, and trims tighter: a row
+// that crosses the surface only in other blocks is uniform here and skipped.
+void scanRows(const FieldView& f, const glm::ivec3& c0, const glm::ivec3& n, std::vector<RowSpan>& rows)
 {
-    const int nx = f.points.x;
-    rows.resize(size_t(f.points.y) * size_t(f.points.z));
-    parallelFor(size_t(f.points.z), threads, [&](size_t k) {
-        for (int j = 0; j < f.points.y; ++j) {
-            const float* r = f.v + f.index(0, j, int(k));
-            // Min and max first: most rows of most fields are all empty or all solid, and this loop
-            // vectorises where a search for the first crossing does not.
-            float lo = r[0], hi = r[0];
-            for (int i = 1; i < nx; ++i) {
-                lo = r[i] < lo ? r[i] : lo;
-                hi = r[i] > hi ? r[i] : hi;
-            }
-            RowSpan& s = rows[k * size_t(f.points.y) + size_t(j)];
+    rows.resize(size_t(n.y + 1) * size_t(n.z + 1));
+    const int points = n.x + 1;
+    for (int lk = 0; lk <= n.z; ++lk) {
+        for (int lj = 0; lj <= n.y; ++lj) {
+            const float* r = f.v + f.index(c0.x, c0.y + lj, c0.z + lk);
+            // Count the solid samples first: most rows of most fields are all empty or all solid, and
+            // this loop vectorises where a search for the first crossing does not.
+            int solid = 0;
+            for (int i = 0; i < points; ++i) solid += r[i] > 0.0f ? 1 : 0;
+            RowSpan& s = rows[size_t(lk) * size_t(n.y + 1) + size_t(lj)];
             s.leftSolid = r[0] > 0.0f;
-            s.rightSolid = r[nx - 1] > 0.0f;
-            if (lo > 0.0f || hi <= 0.0f) {
-                s.first = nx - 1;
+            s.rightSolid = r[points - 1] > 0.0f;
+            if (solid == 0 || solid == points) {
+                s.first = n.x;
                 s.last = 0;
                 continue;
             }
             int first = 0;
             while ((r[first] > 0.0f) == (r[first + 1] > 0.0f)) ++first;
-            int last = nx - 2;
+            int last = points - 2;
             while ((r[last] > 0.0f) == (r[last + 1] > 0.0f)) --last;
             s.first = first;
             s.last = last + 1;
         }
-    });
+    }
 }
 
-void meshBlock(const FieldView& f, const std::vector<RowSpan>& rows, BlockWork& b)
+void meshBlock(const FieldView& f, BlockWork& b)
 {
     b.positions.clear();
     b.normals.clear();
@@ -178,7 +186,8 @@ void meshBlock(const FieldView& f, const std::vector<RowSpan>& rows, BlockWork& 
     }
     b.zEdges.reset(size_t(n.y + 1) * size_t(n.x + 1));
     const auto& tables = mc::kTables;
-    const size_t py = size_t(f.points.y);
+    scanRows(f, b.c0, n, b.rows);
+    const size_t rowsY = size_t(n.y + 1);
 
     for (int lk = 0; lk < n.z; ++lk) {
         const int k = b.c0.z + lk;
@@ -187,18 +196,18 @@ void meshBlock(const FieldView& f, const std::vector<RowSpan>& rows, BlockWork& 
         b.zEdges.clear();
         for (int lj = 0; lj < n.y; ++lj) {
             const int j = b.c0.y + lj;
-            const RowSpan* r[4] = {&rows[size_t(k) * py + size_t(j)], &rows[size_t(k) * py + size_t(j + 1)],
-                                   &rows[size_t(k + 1) * py + size_t(j)],
-                                   &rows[size_t(k + 1) * py + size_t(j + 1)]};
+            const RowSpan* r[4] = {&b.rows[size_t(lk) * rowsY + size_t(lj)], &b.rows[size_t(lk) * rowsY + size_t(lj + 1)],
+                                   &b.rows[size_t(lk + 1) * rowsY + size_t(lj)],
+                                   &b.rows[size_t(lk + 1) * rowsY + size_t(lj + 1)]};
             int lo = std::min({r[0]->first, r[1]->first, r[2]->first, r[3]->first});
             int hi = std::max({r[0]->last, r[1]->last, r[2]->last, r[3]->last});
             const bool l = r[0]->leftSolid;
             if (r[1]->leftSolid != l || r[2]->leftSolid != l || r[3]->leftSolid != l) lo = 0;
             const bool h = r[0]->rightSolid;
-            if (r[1]->rightSolid != h || r[2]->rightSolid != h || r[3]->rightSolid != h) hi = f.cells.x;
-            lo = std::max(lo, b.c0.x);
-            hi = std::min(hi, b.c1.x);
+            if (r[1]->rightSolid != h || r[2]->rightSolid != h || r[3]->rightSolid != h) hi = n.x;
             if (lo >= hi) continue;
+            lo += b.c0.x; // to grid cells
+            hi += b.c0.x;
 
             const float* v00 = f.v + f.index(0, j, k);
             const float* v10 = f.v + f.index(0, j + 1, k);
@@ -208,6 +217,28 @@ void meshBlock(const FieldView& f, const std::vector<RowSpan>& rows, BlockWork& 
                 return unsigned(v00[i] > 0.0f) | unsigned(v10[i] > 0.0f) << 1 | unsigned(v01[i] > 0.0f) << 2 |
                        unsigned(v11[i] > 0.0f) << 3;
             };
+            // Where each of a cell's 12 edges keeps its vertex, for the cell at li = 0 of this row: the
+            // inner loop then indexes by li alone, with no branch on the edge's axis.
+            int32_t* edgeSlots[12];
+            EdgeCache* edgeCache[12];
+            for (int e = 0; e < 12; ++e) {
+                const mc::CellEdge& ce = mc::kCellEdge[size_t(e)];
+                EdgeCache* cache;
+                size_t slot;
+                if (ce.axis == 0) {
+                    cache = &b.xEdges[size_t((lk + ce.dz) & 1)];
+                    slot = size_t(lj + ce.dy) * size_t(n.x);
+                } else if (ce.axis == 1) {
+                    cache = &b.yEdges[size_t((lk + ce.dz) & 1)];
+                    slot = size_t(lj) * size_t(n.x + 1) + size_t(ce.dx);
+                } else {
+                    cache = &b.zEdges;
+                    slot = size_t(lj + ce.dy) * size_t(n.x + 1) + size_t(ce.dx);
+                }
+                edgeSlots[e] = cache->slots.data() + slot;
+                edgeCache[e] = cache;
+            }
+
             unsigned left = column(lo);
             for (int i = lo; i < hi; ++i) {
                 const unsigned right = column(i + 1);
@@ -216,24 +247,14 @@ void meshBlock(const FieldView& f, const std::vector<RowSpan>& rows, BlockWork& 
                 if (c == 0 || c == 255) continue;
                 const int li = i - b.c0.x;
                 const int8_t* tri = tables.triangles[c].data();
-                for (int t = 0; t < tables.triangleCount[c] * 3; ++t) {
-                    const mc::CellEdge& e = mc::kCellEdge[size_t(tri[t])];
-                    EdgeCache* cache;
-                    size_t slot;
-                    if (e.axis == 0) {
-                        cache = &b.xEdges[size_t((lk + e.dz) & 1)];
-                        slot = size_t(lj + e.dy) * size_t(n.x) + size_t(li);
-                    } else if (e.axis == 1) {
-                        cache = &b.yEdges[size_t((lk + e.dz) & 1)];
-                        slot = size_t(lj) * size_t(n.x + 1) + size_t(li + e.dx);
-                    } else {
-                        cache = &b.zEdges;
-                        slot = size_t(lj + e.dy) * size_t(n.x + 1) + size_t(li + e.dx);
-                    }
-                    int32_t& vertex = cache->slots[slot];
+                const int count = tables.triangleCount[c] * 3;
+                for (int t = 0; t < count; ++t) {
+                    const int e = tri[t];
+                    int32_t& vertex = edgeSlots[e][li];
                     if (vertex < 0) {
-                        vertex = int32_t(makeVertex(f, b, {i + e.dx, j + e.dy, k + e.dz}, e.axis));
-                        cache->touched.push_back(uint32_t(slot));
+                        const mc::CellEdge& ce = mc::kCellEdge[size_t(e)];
+                        vertex = int32_t(makeVertex(f, b, {i + ce.dx, j + ce.dy, k + ce.dz}, ce.axis));
+                        edgeCache[e]->touched.push_back(uint32_t(&vertex - edgeCache[e]->slots.data()));
                     }
                     b.indices.push_back(uint32_t(vertex));
                 }
@@ -246,7 +267,6 @@ void meshBlock(const FieldView& f, const std::vector<RowSpan>& rows, BlockWork& 
 } // namespace
 
 struct MarchingCubesMesher::Scratch {
-    std::vector<RowSpan> rows;
     std::vector<BlockWork> blocks;
 };
 
@@ -278,7 +298,8 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
                       g.cells(),
                       g.origin,
                       g.spacing,
-                      {1, size_t(g.points.x), size_t(g.points.x) * size_t(g.points.y)}};
+                      {1, size_t(g.points.x), size_t(g.points.x) * size_t(g.points.y)},
+                      0.5f / g.spacing};
     const int bc = std::max(1, options.blockCells);
     const glm::ivec3 nb = (f.cells + bc - 1) / bc;
     const size_t blockCount = size_t(nb.x) * size_t(nb.y) * size_t(nb.z);
@@ -294,8 +315,7 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
                 blocks[size_t(b)].c1 = glm::min(c0 + bc, f.cells);
             }
 
-    scanRows(f, scratch_->rows, options.threads);
-    parallelFor(blockCount, options.threads, [&](size_t b) { meshBlock(f, scratch_->rows, blocks[b]); });
+    parallelFor(blockCount, options.threads, [&](size_t b) { meshBlock(f, blocks[b]); });
 
     // Weld: owned vertices are numbered block after block; foreign ones take their owner's number.
     uint32_t vertexCount = 0;

@@ -1,5 +1,7 @@
 #include "BenchFields.h"
 
+#include "ScalarField.h"
+
 #include "DensityEvaluation.h"
 #include "Project.h"
 
@@ -47,6 +49,18 @@ const ScalarField& standardField(const std::string& name)
     auto it = cache.find(name);
     if (it == cache.end()) it = cache.emplace(name, build(name)).first;
     return it->second;
+}
+
+} // namespace strata::bench
+
+namespace strata::bench {
+
+RawField rawStandardField(const std::string& name)
+{
+    const ScalarField& f = standardField(name);
+    const GridGeometry& g = f.geometry;
+    return {f.values.data(), f.values.size(), {g.points.x, g.points.y, g.points.z},
+            {g.origin.x, g.origin.y, g.origin.z}, {g.spacing.x, g.spacing.y, g.spacing.z}};
 }
 
 } // namespace strata::bench

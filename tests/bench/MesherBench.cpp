@@ -4,6 +4,8 @@
 
 #include "BenchFields.h"
 
+#include "ScalarField.h"
+
 #include "AmbientOcclusion.h"
 #include "DensityEvaluation.h"
 #include "MarchingCubesMesher.h"
