@@ -330,11 +330,15 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
     }
     parallelFor(blockCount, options.threads, [&](size_t bi) {
         BlockWork& b = blocks[bi];
+        // Foreign vertices were recorded as they were made, so in increasing local order.
         b.remap.resize(b.positions.size());
-        std::fill(b.remap.begin(), b.remap.end(), 0u);
-        for (const auto& [local, key] : b.foreign) b.remap[local] = UINT32_MAX;
         uint32_t next = b.firstVertex;
-        for (uint32_t& r : b.remap) r = r == UINT32_MAX ? UINT32_MAX : next++;
+        size_t fi = 0;
+        for (uint32_t v = 0; v < b.remap.size(); ++v) {
+            const bool foreign = fi < b.foreign.size() && b.foreign[fi].first == v;
+            fi += foreign ? 1 : 0;
+            b.remap[v] = foreign ? UINT32_MAX : next++;
+        }
     });
     out.positions.resize(vertexCount);
     out.normals.resize(vertexCount);
