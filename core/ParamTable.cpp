@@ -170,7 +170,7 @@ std::span<const ProjectParam> projectParams()
                     "debug view: shaded, normals as colour, ambient occlusion only, triplanar weights"),
 
         // --- light
-        STRATA_FLOAT(P, "light.azimuth", light.azimuth, 40, -360, 360, -180, 180, 1, kAll,
+        STRATA_FLOAT(P, "light.azimuth", light.azimuth, 110, -360, 360, -180, 180, 1, kAll,
                      "sun direction about +y (degrees)"),
         STRATA_FLOAT(P, "light.elevation", light.elevation, 50, -90, 90, -10, 90, 1, kAll,
                      "sun elevation above the horizon (degrees)"),

@@ -17,13 +17,14 @@ Project Project::defaults()
         pillar.z = xz[1];
         p.density.pillars.push_back(pillar);
     }
-    // A gentle domain warp that bends the pillars, then rock detail at three scales.
+    // A slow domain warp that bends the pillars, then rock detail at three scales. A volume holds 16
+    // texels per period, so frequency 0.19 gives features ~0.33 world units across (16 voxels).
     struct Row { int volume; float frequency, amplitude; NoiseTarget target; };
-    const Row octaves[] = {{0, 0.23f, 0.30f, NoiseTarget::Warp},
-                           {1, 0.61f, 0.08f, NoiseTarget::Warp},
-                           {2, 1.53f, 0.60f, NoiseTarget::Density},
-                           {3, 3.17f, 0.30f, NoiseTarget::Density},
-                           {0, 6.29f, 0.15f, NoiseTarget::Density}};
+    const Row octaves[] = {{0, 0.047f, 0.35f, NoiseTarget::Warp},
+                           {1, 0.113f, 0.12f, NoiseTarget::Warp},
+                           {2, 0.19f, 1.8f, NoiseTarget::Density},
+                           {3, 0.41f, 0.8f, NoiseTarget::Density},
+                           {0, 0.83f, 0.3f, NoiseTarget::Density}};
     for (const Row& r : octaves) p.density.octaves.push_back({r.volume, r.frequency, r.amplitude, r.target, {}});
     return p;
 }

@@ -97,7 +97,7 @@ void MeshPreviewRenderer::render(const PreviewFrame& f)
     glUniformMatrix4fv(meshProgram_.uniform("u_viewProjection"), 1, GL_FALSE, glm::value_ptr(vp));
     glUniform3fv(meshProgram_.uniform("u_eye"), 1, glm::value_ptr(eye));
     glUniform3fv(meshProgram_.uniform("u_sunDirection"), 1, glm::value_ptr(sun));
-    const glm::vec3 sunColour = f.light.colour * f.light.intensity * 0.5f;
+    const glm::vec3 sunColour = f.light.colour * f.light.intensity * 0.6f;
     glUniform3fv(meshProgram_.uniform("u_sunColour"), 1, glm::value_ptr(sunColour));
     glUniform1i(meshProgram_.uniform("u_debugView"), int(f.debug));
     glUniform1f(meshProgram_.uniform("u_fogDensity"), 0.02f);

@@ -32,13 +32,15 @@ void main()
         o_colour = vec4(linearToSrgb(vec3(v_ao)), 1.0);
         return;
     }
-    vec3 rock = vec3(0.42, 0.36, 0.30);
-    vec3 moss = vec3(0.23, 0.32, 0.14);
-    vec3 albedo = mix(rock, moss, smoothstep(0.55, 0.85, n.y));
+    vec3 rock = vec3(0.40, 0.33, 0.26);
+    vec3 moss = vec3(0.20, 0.30, 0.10);
+    vec3 albedo = mix(rock, moss, smoothstep(0.6, 0.9, n.y));
     float sun = max(dot(n, normalize(u_sunDirection)), 0.0);
-    vec3 ambient = mix(kGroundColour, kSkyColour, n.y * 0.5 + 0.5) * 0.35;
-    vec3 lit = albedo * (u_sunColour * sun * (0.35 + 0.65 * v_ao) + ambient * v_ao);
+    // Wrapped sky light: the hemisphere towards the sky is bright, the ground bounce dim.
+    vec3 ambient = mix(kGroundColour, kSkyColour, n.y * 0.5 + 0.5) * 0.45;
+    // AO darkens the sky light fully and the sun partly (it stands in for the missing shadows).
+    vec3 lit = albedo * (u_sunColour * sun * mix(0.5, 1.0, v_ao) + ambient * v_ao * v_ao);
     float fog = 1.0 - exp(-u_fogDensity * length(v_position - u_eye));
-    lit = mix(lit, kSkyColour * 0.6, fog);
-    o_colour = vec4(linearToSrgb(lit / (1.0 + lit)), 1.0);
+    lit = mix(lit, kSkyColour * 0.35, fog);
+    o_colour = vec4(linearToSrgb(filmic(lit)), 1.0);
 }
