@@ -21,8 +21,12 @@ run: build
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# Large allocations stay in the heap between iterations (no fresh pages per run), as for the reference
+# Flying Edges numbers; Strata's mesher reuses its own buffers either way. Medians of 7.
+BENCH_ENV := GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=17179869184
+
 bench: build
-	@$(BUILD)/tests/bench/strata_bench --benchmark_repetitions=7 --benchmark_report_aggregates_only=true
+	@$(BENCH_ENV) $(BUILD)/tests/bench/strata_bench --benchmark_repetitions=7 --benchmark_report_aggregates_only=true $(BENCH_ARGS)
 
 clean:
 	rm -rf build

@@ -15,8 +15,14 @@
 #include <benchmark/benchmark.h>
 
 #include <thread>
+#include <vector>
 
 namespace strata::bench {
+
+#ifdef STRATA_HAVE_VTK_PEER
+void BM_VtkFlyingEdges(benchmark::State& state); // VtkFlyingEdgesBench.cpp
+#endif
+
 namespace {
 
 const char* const kFields[] = {"sphere256", "gyroid256", "cascades"};
@@ -39,16 +45,23 @@ void BM_Mesh(benchmark::State& state)
         benchmark::Counter(double(f.values.size()) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void meshArgs(benchmark::internal::Benchmark* b)
+// Strata and (when built with it) VTK's Flying Edges alternate field by field and thread count by
+// thread count, so a slow patch of this shared machine hits both sides of a ratio alike.
+void registerMeshing()
 {
-    const int all = resolveThreadCount(0);
+    std::vector<int> threadCounts{1};
+    if (resolveThreadCount(0) > 1) threadCounts.push_back(resolveThreadCount(0));
     for (int field = 0; field < 3; ++field) {
-        b->Args({field, 1});
-        if (all > 1) b->Args({field, all});
+        for (int threads : threadCounts) {
+            benchmark::RegisterBenchmark("BM_Mesh", BM_Mesh)
+                ->Args({field, threads})->ArgNames({"field", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+#ifdef STRATA_HAVE_VTK_PEER
+            benchmark::RegisterBenchmark("BM_VtkFlyingEdges", BM_VtkFlyingEdges)
+                ->Args({field, threads})->ArgNames({"field", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
+        }
     }
-    b->ArgNames({"field", "threads"});
 }
-BENCHMARK(BM_Mesh)->Apply(meshArgs)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The default project's density (cascades with its five noise octaves) on its 145 x 385 x 145 grid.
 void BM_DensityDefaultProject(benchmark::State& state)
@@ -103,4 +116,12 @@ BENCHMARK(BM_AmbientOcclusionDefaultProject)->Unit(benchmark::kMillisecond)->Use
 } // namespace
 } // namespace strata::bench
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv)
+{
+    strata::bench::registerMeshing();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,7 +1,7 @@
 // Optional peer benchmark: VTK's vtkFlyingEdges3D (Schroeder et al. 2015) on the same standard fields,
 // with normals, so `make bench` can put Strata's mesher and the fastest CPU peer side by side in one run.
-// Built only when Debian's libvtk9-dev is installed; compiled as C++17 because VTK 9.1's headers are not
-// valid C++20.
+// Linked into strata_bench only when Debian's libvtk9-dev is installed; this file is compiled as C++17
+// because VTK 9.1's headers are not valid C++20.
 
 #include "BenchFields.h"
 
@@ -19,9 +19,10 @@
 
 namespace strata::bench {
 namespace {
-
 const char* const kFields[] = {"sphere256", "gyroid256", "cascades"};
+} // namespace
 
+// Registered by MesherBench.cpp next to Strata's own meshing benchmark.
 void BM_VtkFlyingEdges(benchmark::State& state)
 {
     const RawField f = rawStandardField(kFields[state.range(0)]);
@@ -52,18 +53,4 @@ void BM_VtkFlyingEdges(benchmark::State& state)
     state.counters["vertices"] = double(fe->GetOutput()->GetNumberOfPoints());
 }
 
-void args(benchmark::internal::Benchmark* b)
-{
-    const int all = int(std::thread::hardware_concurrency());
-    for (int field = 0; field < 3; ++field) {
-        b->Args({field, 1});
-        if (all > 1) b->Args({field, all});
-    }
-    b->ArgNames({"field", "threads"});
-}
-BENCHMARK(BM_VtkFlyingEdges)->Apply(args)->Unit(benchmark::kMillisecond)->UseRealTime();
-
-} // namespace
 } // namespace strata::bench
-
-BENCHMARK_MAIN();
