@@ -38,4 +38,8 @@ target_link_libraries(strata_gui_tests PRIVATE strata_ui Qt6::Test)
 target_compile_definitions(strata_gui_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME gui.MainWindow
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:strata_gui_tests>)
-set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+# Under the asan preset, leak checking is off for this test only: libdbus and Mesa's JIT-compiled
+# llvmpipe code leak small blocks at exit that no suppression can name (their frames have no module).
+# Memory errors are still caught; the core tests keep leak checking.
+set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")

@@ -25,7 +25,13 @@ TerrainViewport::TerrainViewport(QWidget* parent)
     setMinimumSize(320, 240);
 }
 
-TerrainViewport::~TerrainViewport() { releaseGl(); }
+TerrainViewport::~TerrainViewport()
+{
+    // The base class destroys the context after this destructor: drop the connection first, or the
+    // context's aboutToBeDestroyed would call into a half-destroyed TerrainViewport (UBSan caught it).
+    if (context()) disconnect(context(), nullptr, this, nullptr);
+    releaseGl();
+}
 
 void TerrainViewport::releaseGl()
 {
