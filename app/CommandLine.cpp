@@ -73,7 +73,9 @@ std::optional<Options> parse(const QStringList& args, int& exitCode)
             bool ok = false;
             o.threads = v->toInt(&ok);
             if (!ok || o.threads < 0 || o.threads > 1024) {
-                exitCode = usage(QStringLiteral("--threads: expected a whole number from 0 (all cores) to 1024, got '%1'").arg(*v));
+                exitCode = usage(
+                    QStringLiteral("--threads: expected a whole number from 0 (all cores) to 1024, got '%1'")
+                        .arg(*v));
                 return std::nullopt;
             }
         } else if (a == QLatin1String("--no-ao")) {
@@ -114,7 +116,8 @@ int validate(const Options& o)
 
 int mesh(const Options& o)
 {
-    if (o.output.isEmpty()) return usage(QStringLiteral("mesh: where to? (strata mesh PROJECT -o FILE.obj|.ply)"));
+    if (o.output.isEmpty())
+        return usage(QStringLiteral("mesh: where to? (strata mesh PROJECT -o FILE.obj|.ply)"));
     if (!meshFormatForPath(o.output))
         return usage(QStringLiteral("mesh: %1: unknown mesh format (use .obj or .ply)").arg(o.output));
     std::optional<Project> p = load(o);
@@ -171,10 +174,10 @@ QString helpText()
 
 bool isCommandLine(const QStringList& args)
 {
-    return args.size() > 1 || (args.size() == 1 && (args.first().startsWith(QLatin1Char('-')) ||
-                                                    args.first() == QLatin1String("validate") ||
-                                                    args.first() == QLatin1String("mesh") ||
-                                                    args.first() == QLatin1String("help")));
+    return args.size() > 1 ||
+           (args.size() == 1 &&
+            (args.first().startsWith(QLatin1Char('-')) || args.first() == QLatin1String("validate") ||
+             args.first() == QLatin1String("mesh") || args.first() == QLatin1String("help")));
 }
 
 int runCommandLine(const QStringList& args)
@@ -193,8 +196,10 @@ int runCommandLine(const QStringList& args)
         return 0;
     }
     if (first != QLatin1String("validate") && first != QLatin1String("mesh")) {
-        if (first.startsWith(QLatin1Char('-'))) return usage(QStringLiteral("unknown option '%1'").arg(first));
-        return usage(QStringLiteral("unknown command '%1' (the studio opens one project: strata PROJECT)").arg(first));
+        if (first.startsWith(QLatin1Char('-')))
+            return usage(QStringLiteral("unknown option '%1'").arg(first));
+        return usage(
+            QStringLiteral("unknown command '%1' (the studio opens one project: strata PROJECT)").arg(first));
     }
     int exitCode = 0;
     const std::optional<Options> o = parse(args, exitCode);

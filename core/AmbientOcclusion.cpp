@@ -37,7 +37,8 @@ void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& dens
     mesh.ao.assign(mesh.vertexCount(), 1.0f);
     if (s.strength <= 0.0f || s.rays <= 0 || mesh.vertexCount() == 0) return;
     const std::vector<glm::vec3> dirs = aoDirections(s.rays);
-    const float voxel = std::min({field.geometry.spacing.x, field.geometry.spacing.y, field.geometry.spacing.z});
+    const float voxel =
+        std::min({field.geometry.spacing.x, field.geometry.spacing.y, field.geometry.spacing.z});
     const float start = kStartOffsetVoxels * voxel;
     const float shortReach = std::max(s.shortRange * voxel, start);
     const float longReach = std::max(s.longRange, shortReach);
@@ -60,7 +61,8 @@ void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& dens
                     blocked = sampleField(field, local, p + d * t) > 0.0f;
                 }
                 for (int i = 0; i < kLongSamples && !blocked; ++i) {
-                    const float t = shortReach + (longReach - shortReach) * float(i + 1) / float(kLongSamples);
+                    const float t =
+                        shortReach + (longReach - shortReach) * float(i + 1) / float(kLongSamples);
                     blocked = sampleField(field, local, p + d * t) > 0.0f;
                 }
                 open += blocked ? 0 : 1;

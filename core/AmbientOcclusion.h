@@ -23,7 +23,7 @@ namespace strata {
 std::vector<glm::vec3> aoDirections(int n);
 
 // Fills mesh.ao (one value per vertex, 1 = open) from the field the mesh was made from.
-void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& density, const AoSettings& settings,
-                             Mesh& mesh, int threads = 0);
+void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& density,
+                             const AoSettings& settings, Mesh& mesh, int threads = 0);
 
 } // namespace strata

@@ -10,7 +10,10 @@ using glm::cos;
 using glm::dot;
 using glm::length;
 using glm::sin;
-inline float pow(float x, float y) { return std::pow(x, y); }
+inline float pow(float x, float y)
+{
+    return std::pow(x, y);
+}
 
 // density.glsl's functions become members, so they read u_density and strata_noise of this object.
 struct DensityProgram {
@@ -49,9 +52,18 @@ DensityKernel& DensityKernel::operator=(const DensityKernel& o)
     return *this;
 }
 
-float DensityKernel::operator()(glm::vec3 p) const { return impl_->program.strata_density(p); }
-const DensityUniforms& DensityKernel::uniforms() const { return impl_->program.u_density; }
-const NoiseVolumes& DensityKernel::noise() const { return *impl_->noise; }
+float DensityKernel::operator()(glm::vec3 p) const
+{
+    return impl_->program.strata_density(p);
+}
+const DensityUniforms& DensityKernel::uniforms() const
+{
+    return impl_->program.u_density;
+}
+const NoiseVolumes& DensityKernel::noise() const
+{
+    return *impl_->noise;
+}
 
 DensityUniforms makeDensityUniforms(const DensitySettings& s)
 {

@@ -31,8 +31,14 @@ std::optional<QStringList> splitPath(const QString& path)
 
 namespace {
 
-bool isIndex(const QString& step) { return step.startsWith(QLatin1Char('[')); }
-int indexOf(const QString& step) { return step.mid(1, step.size() - 2).toInt(); }
+bool isIndex(const QString& step)
+{
+    return step.startsWith(QLatin1Char('['));
+}
+int indexOf(const QString& step)
+{
+    return step.mid(1, step.size() - 2).toInt();
+}
 
 QJsonValue getIn(const QJsonValue& node, const QStringList& steps, qsizetype at)
 {
@@ -65,8 +71,10 @@ bool setIn(QJsonValue& node, const QStringList& steps, qsizetype at, const QJson
         if (i > a.size()) return false;
         QJsonValue child = i < a.size() ? a.at(i) : QJsonValue(QJsonObject());
         if (!setIn(child, steps, at + 1, value)) return false;
-        if (i == a.size()) a.append(child);
-        else a[i] = child;
+        if (i == a.size())
+            a.append(child);
+        else
+            a[i] = child;
         node = a;
         return true;
     }
@@ -90,13 +98,18 @@ void removeIn(QJsonObject& o, const QStringList& steps, qsizetype at)
     if (!o.value(step).isObject() || isIndex(steps[at + 1])) return;
     QJsonObject child = o.value(step).toObject();
     removeIn(child, steps, at + 1);
-    if (child.isEmpty()) o.remove(step);
-    else o.insert(step, child);
+    if (child.isEmpty())
+        o.remove(step);
+    else
+        o.insert(step, child);
 }
 
 } // namespace
 
-QJsonValue get(const QJsonObject& root, const QStringList& steps) { return getIn(root, steps, 0); }
+QJsonValue get(const QJsonObject& root, const QStringList& steps)
+{
+    return getIn(root, steps, 0);
+}
 
 bool set(QJsonObject& root, const QStringList& steps, const QJsonValue& value)
 {
@@ -114,17 +127,23 @@ void remove(QJsonObject& root, const QStringList& steps)
 QString describe(const QJsonValue& v)
 {
     switch (v.type()) {
-    case QJsonValue::Null: return QStringLiteral("null");
-    case QJsonValue::Bool: return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
-    case QJsonValue::Double: return QString::number(v.toDouble(), 'g', 10);
+    case QJsonValue::Null:
+        return QStringLiteral("null");
+    case QJsonValue::Bool:
+        return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
+    case QJsonValue::Double:
+        return QString::number(v.toDouble(), 'g', 10);
     case QJsonValue::String: {
         QString s = v.toString();
         if (s.size() > 40) s = s.left(40) + QStringLiteral("...");
         return QLatin1Char('"') + s + QLatin1Char('"');
     }
-    case QJsonValue::Array: return QStringLiteral("an array");
-    case QJsonValue::Object: return QStringLiteral("an object");
-    case QJsonValue::Undefined: return QStringLiteral("nothing");
+    case QJsonValue::Array:
+        return QStringLiteral("an array");
+    case QJsonValue::Object:
+        return QStringLiteral("an object");
+    case QJsonValue::Undefined:
+        return QStringLiteral("nothing");
     }
     return {};
 }

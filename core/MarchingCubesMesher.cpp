@@ -45,8 +45,10 @@ struct EdgeCache {
     std::vector<uint32_t> touched;
     void reset(size_t size)
     {
-        if (slots.size() != size) slots.assign(size, -1);
-        else clear();
+        if (slots.size() != size)
+            slots.assign(size, -1);
+        else
+            clear();
     }
     void clear()
     {
@@ -79,7 +81,10 @@ struct FieldView {
     glm::vec3 origin, spacing;
     std::array<size_t, 3> stride;
 
-    size_t index(int i, int j, int k) const { return size_t(k) * stride[2] + size_t(j) * stride[1] + size_t(i); }
+    size_t index(int i, int j, int k) const
+    {
+        return size_t(k) * stride[2] + size_t(j) * stride[1] + size_t(i);
+    }
 
     glm::vec3 halfInverseSpacing; // central differences multiply, never divide (divss is slow)
 
@@ -108,7 +113,10 @@ uint64_t edgeKey(const FieldView& f, int i, int j, int k, int axis)
     return uint64_t(f.index(i, j, k)) * 3u + uint64_t(axis);
 }
 
-int ownerBlock(int point, int blockCells, int blocks) { return std::min(point / blockCells, blocks - 1); }
+int ownerBlock(int point, int blockCells, int blocks)
+{
+    return std::min(point / blockCells, blocks - 1);
+}
 
 uint32_t makeVertex(const FieldView& f, BlockWork& b, const glm::ivec3& p, int axis)
 {
@@ -135,8 +143,10 @@ uint32_t makeVertex(const FieldView& f, BlockWork& b, const glm::ivec3& p, int a
         if (p[a] == b.c0[a] && b.c0[a] > 0) shared = true;
     }
     const uint64_t key = edgeKey(f, p.x, p.y, p.z, axis);
-    if (foreign) b.foreign.emplace_back(local, key);
-    else if (shared) b.shared.emplace_back(key, local);
+    if (foreign)
+        b.foreign.emplace_back(local, key);
+    else if (shared)
+        b.shared.emplace_back(key, local);
     return local;
 }
 
@@ -196,7 +206,8 @@ void meshBlock(const FieldView& f, BlockWork& b)
         b.zEdges.clear();
         for (int lj = 0; lj < n.y; ++lj) {
             const int j = b.c0.y + lj;
-            const RowSpan* r[4] = {&b.rows[size_t(lk) * rowsY + size_t(lj)], &b.rows[size_t(lk) * rowsY + size_t(lj + 1)],
+            const RowSpan* r[4] = {&b.rows[size_t(lk) * rowsY + size_t(lj)],
+                                   &b.rows[size_t(lk) * rowsY + size_t(lj + 1)],
                                    &b.rows[size_t(lk + 1) * rowsY + size_t(lj)],
                                    &b.rows[size_t(lk + 1) * rowsY + size_t(lj + 1)]};
             int lo = std::min({r[0]->first, r[1]->first, r[2]->first, r[3]->first});
@@ -293,12 +304,9 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
         out.clear();
         return stats;
     }
-    const FieldView f{field.values.data(),
-                      g.points,
-                      g.cells(),
-                      g.origin,
-                      g.spacing,
-                      {1, size_t(g.points.x), size_t(g.points.x) * size_t(g.points.y)},
+    const FieldView f{field.values.data(), g.points,
+                      g.cells(),           g.origin,
+                      g.spacing,           {1, size_t(g.points.x), size_t(g.points.x) * size_t(g.points.y)},
                       0.5f / g.spacing};
     const int bc = std::max(1, options.blockCells);
     const glm::ivec3 nb = (f.cells + bc - 1) / bc;
@@ -348,11 +356,11 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
         for (const auto& [local, key] : b.foreign) {
             const size_t point = size_t(key / 3u);
             const glm::ivec3 p(int(point % f.stride[1]), int((point / f.stride[1]) % size_t(f.points.y)),
-                         int(point / f.stride[2]));
+                               int(point / f.stride[2]));
             glm::ivec3 owner;
             for (int a = 0; a < 3; ++a) owner[a] = ownerBlock(p[a], bc, nb[a]);
-            const BlockWork& o = blocks[(size_t(owner.z) * size_t(nb.y) + size_t(owner.y)) * size_t(nb.x) +
-                                        size_t(owner.x)];
+            const BlockWork& o =
+                blocks[(size_t(owner.z) * size_t(nb.y) + size_t(owner.y)) * size_t(nb.x) + size_t(owner.x)];
             const auto it = std::lower_bound(o.shared.begin(), o.shared.end(), std::make_pair(key, 0u));
             // The owner always made this vertex: every cell around a crossed edge is active.
             b.remap[local] = o.remap[it->second];

@@ -44,9 +44,9 @@ constexpr std::array<CellEdge, 12> kCellEdge = {{{0, 0, 0, 0},
 constexpr int kMaxTriangles = 5;
 
 struct Tables {
-    std::array<uint16_t, 256> edgeMask{};                         // bit e: edge e is crossed
-    std::array<uint8_t, 256> triangleCount{};                     // 0..5
-    std::array<std::array<int8_t, 16>, 256> triangles{};          // edge triples, -1 terminated
+    std::array<uint16_t, 256> edgeMask{};                // bit e: edge e is crossed
+    std::array<uint8_t, 256> triangleCount{};            // 0..5
+    std::array<std::array<int8_t, 16>, 256> triangles{}; // edge triples, -1 terminated
 };
 
 namespace detail {

@@ -10,7 +10,10 @@
 namespace strata {
 namespace {
 
-float aoOf(const Mesh& m, size_t v) { return m.ao.empty() ? 1.0f : m.ao[v]; }
+float aoOf(const Mesh& m, size_t v)
+{
+    return m.ao.empty() ? 1.0f : m.ao[v];
+}
 
 QByteArray objBytes(const Mesh& m)
 {
@@ -29,7 +32,8 @@ QByteArray objBytes(const Mesh& m)
         s.append(line, size_t(std::snprintf(line, sizeof line, "vn %.6f %.6f %.6f\n", n.x, n.y, n.z)));
     for (size_t t = 0; t < m.triangleCount(); ++t) {
         const uint32_t a = m.indices[t * 3] + 1, b = m.indices[t * 3 + 1] + 1, c = m.indices[t * 3 + 2] + 1;
-        s.append(line, size_t(std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", a, a, b, b, c, c)));
+        s.append(line,
+                 size_t(std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", a, a, b, b, c, c)));
     }
     return QByteArray(s.data(), qsizetype(s.size()));
 }

@@ -47,7 +47,10 @@ glm::vec4 NoiseVolumes::sample(int volume, glm::vec3 p) const
     // GL_LINEAR: u = p * size - 0.5, blend the two texels around u, indices wrap (GL_REPEAT).
     const glm::vec3 u = p * float(kSide) - 0.5f;
     // floor by truncation and correction: std::floor is a library call without SSE4.1.
-    auto ifloor = [](float x) { const int i = int(x); return i - int(float(i) > x); };
+    auto ifloor = [](float x) {
+        const int i = int(x);
+        return i - int(float(i) > x);
+    };
     const glm::ivec3 f0(ifloor(u.x), ifloor(u.y), ifloor(u.z));
     const glm::vec3 t = u - glm::vec3(f0);
     const int x0 = f0.x & (kSide - 1), y0 = f0.y & (kSide - 1), z0 = f0.z & (kSide - 1);

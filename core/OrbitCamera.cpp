@@ -14,7 +14,10 @@ glm::vec3 OrbitCamera::eye(const CameraSettings& c)
     return c.target + dir * c.distance;
 }
 
-glm::mat4 OrbitCamera::view(const CameraSettings& c) { return glm::lookAt(eye(c), c.target, {0, 1, 0}); }
+glm::mat4 OrbitCamera::view(const CameraSettings& c)
+{
+    return glm::lookAt(eye(c), c.target, {0, 1, 0});
+}
 
 glm::mat4 OrbitCamera::projection(const CameraSettings& c, float aspect, float near, float far)
 {
@@ -30,7 +33,8 @@ void OrbitCamera::orbit(CameraSettings& c, float dyaw, float dpitch)
 void OrbitCamera::pan(CameraSettings& c, float dx, float dy, float viewportHeight)
 {
     // One pixel moves the target by the world size of a pixel at the target's depth.
-    const float worldPerPixel = 2.0f * c.distance * std::tan(glm::radians(c.fovY) * 0.5f) / std::max(viewportHeight, 1.0f);
+    const float worldPerPixel =
+        2.0f * c.distance * std::tan(glm::radians(c.fovY) * 0.5f) / std::max(viewportHeight, 1.0f);
     const glm::mat4 v = view(c);
     const glm::vec3 right(v[0][0], v[1][0], v[2][0]);
     const glm::vec3 up(v[0][1], v[1][1], v[2][1]);

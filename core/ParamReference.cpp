@@ -7,24 +7,33 @@
 namespace strata {
 namespace {
 
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), qsizetype(s.size())); }
+QString qs(std::string_view s)
+{
+    return QString::fromUtf8(s.data(), qsizetype(s.size()));
+}
 
-QString num(double d) { return QString::number(d, 'g', 10); }
+QString num(double d)
+{
+    return QString::number(d, 'g', 10);
+}
 
 template <class Owner> QString range(const FieldDef<Owner>& f)
 {
     switch (f.type) {
     case ParamType::Float:
     case ParamType::Int:
-    case ParamType::Vec3: return QStringLiteral("%1 .. %2").arg(num(f.min), num(f.max));
+    case ParamType::Vec3:
+        return QStringLiteral("%1 .. %2").arg(num(f.min), num(f.max));
     case ParamType::Enum: {
         QStringList names;
         for (auto n : f.enumNames) names << QLatin1Char('`') + qs(n) + QLatin1Char('`');
         return names.join(QStringLiteral(", "));
     }
-    case ParamType::Bool: return QStringLiteral("true, false");
+    case ParamType::Bool:
+        return QStringLiteral("true, false");
     case ParamType::String:
-    case ParamType::Path: return QStringLiteral("text");
+    case ParamType::Path:
+        return QStringLiteral("text");
     }
     return {};
 }

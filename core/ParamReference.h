@@ -8,7 +8,8 @@ namespace strata {
 
 QString paramReferenceMarkdown();
 
-inline constexpr const char* kParamReferenceBegin = "<!-- BEGIN GENERATED PARAMETER REFERENCE (strata help params) -->";
+inline constexpr const char* kParamReferenceBegin =
+    "<!-- BEGIN GENERATED PARAMETER REFERENCE (strata help params) -->";
 inline constexpr const char* kParamReferenceEnd = "<!-- END GENERATED PARAMETER REFERENCE -->";
 
 } // namespace strata

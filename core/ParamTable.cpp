@@ -10,9 +10,8 @@ namespace {
 
 constexpr std::string_view kPresetNames[] = {"sphere", "torus", "cascades", "terrain"};
 constexpr std::string_view kTargetNames[] = {"warp", "density"};
-constexpr std::string_view kTechniqueNames[] = {"colour",          "normal",    "offset",
-                                                "offsetLimited",   "steep",     "occlusion",
-                                                "occlusionShadowed"};
+constexpr std::string_view kTechniqueNames[] = {"colour", "normal",    "offset",           "offsetLimited",
+                                                "steep",  "occlusion", "occlusionShadowed"};
 constexpr std::string_view kViewModeNames[] = {"terrain", "materials"};
 constexpr std::string_view kDebugViewNames[] = {"shaded", "normals", "ao", "triplanarWeights"};
 
@@ -34,6 +33,7 @@ constexpr unsigned kCascades = presetBit(DensityPreset::Cascades);
 constexpr unsigned kTerrain = presetBit(DensityPreset::Terrain);
 constexpr unsigned kAll = kAllPresets;
 
+// clang-format off
 // One row per parameter. FLOAT(owner, key, member, default, min, max, softMin, softMax, step, presets, text)
 #define STRATA_FLOAT(O, KEY, M, DEF, MIN, MAX, SMIN, SMAX, STEP, PRE, DESC)                                 \
     FieldDef<O>{KEY, ParamType::Float, ParamValue{double(DEF)}, MIN, MAX, SMIN, SMAX, STEP, DESC, {}, PRE,  \
@@ -229,6 +229,8 @@ std::span<const TextureSetField> textureSetFields()
     return table;
 }
 
+// clang-format on
+
 static_assert(kPillarList.maxCount == STRATA_MAX_PILLARS, "the list limit is the shader's capacity");
 static_assert(kOctaveList.maxCount == STRATA_MAX_OCTAVES, "the list limit is the shader's capacity");
 
@@ -242,13 +244,20 @@ const ProjectParam* findProjectParam(std::string_view key)
 QString typeName(ParamType t)
 {
     switch (t) {
-    case ParamType::Float: return QStringLiteral("number");
-    case ParamType::Int: return QStringLiteral("integer");
-    case ParamType::Bool: return QStringLiteral("boolean");
-    case ParamType::Enum: return QStringLiteral("one of the names");
-    case ParamType::Vec3: return QStringLiteral("array of 3 numbers");
-    case ParamType::String: return QStringLiteral("string");
-    case ParamType::Path: return QStringLiteral("path");
+    case ParamType::Float:
+        return QStringLiteral("number");
+    case ParamType::Int:
+        return QStringLiteral("integer");
+    case ParamType::Bool:
+        return QStringLiteral("boolean");
+    case ParamType::Enum:
+        return QStringLiteral("one of the names");
+    case ParamType::Vec3:
+        return QStringLiteral("array of 3 numbers");
+    case ParamType::String:
+        return QStringLiteral("string");
+    case ParamType::Path:
+        return QStringLiteral("path");
     }
     return {};
 }

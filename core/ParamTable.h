@@ -24,14 +24,17 @@ enum class ParamType { Float, Int, Bool, Enum, Vec3, String, Path };
 using ParamValue = std::variant<double, bool, QString, glm::dvec3>;
 
 // Bit mask of the density presets a parameter applies to; kAllPresets where it is not preset-specific.
-constexpr unsigned presetBit(DensityPreset p) { return 1u << static_cast<int>(p); }
+constexpr unsigned presetBit(DensityPreset p)
+{
+    return 1u << static_cast<int>(p);
+}
 constexpr unsigned kAllPresets = 0xFu;
 
 template <class Owner> struct FieldDef {
     std::string_view key; // dotted path inside Owner's JSON object, e.g. "density.shelf"
     ParamType type;
     ParamValue defaultValue;
-    double min;     // hard range: anything outside is refused (Vec3: per component)
+    double min; // hard range: anything outside is refused (Vec3: per component)
     double max;
     double softMin; // the range a slider offers; typing may go up to the hard range
     double softMax;
@@ -60,8 +63,8 @@ struct ListDef {
     int maxCount;
 };
 constexpr ListDef kPillarList{"density.pillars", "cascades pillars: solid columns at (x, z)", 32};
-constexpr ListDef kOctaveList{"density.octaves",
-                              "noise octaves: domain warp or detail added to the density", 16};
+constexpr ListDef kOctaveList{"density.octaves", "noise octaves: domain warp or detail added to the density",
+                              16};
 constexpr ListDef kTextureSetList{"textureSets", "texture sets (images for triplanar and materials)", 64};
 
 const ProjectParam* findProjectParam(std::string_view key);

@@ -19,13 +19,18 @@ Project Project::defaults()
     }
     // A slow domain warp that bends the pillars, then rock detail at three scales. A volume holds 16
     // texels per period, so frequency 0.19 gives features ~0.33 world units across (16 voxels).
-    struct Row { int volume; float frequency, amplitude; NoiseTarget target; };
+    struct Row {
+        int volume;
+        float frequency, amplitude;
+        NoiseTarget target;
+    };
     const Row octaves[] = {{0, 0.047f, 0.35f, NoiseTarget::Warp},
                            {1, 0.113f, 0.12f, NoiseTarget::Warp},
                            {2, 0.19f, 1.8f, NoiseTarget::Density},
                            {3, 0.41f, 0.8f, NoiseTarget::Density},
                            {0, 0.83f, 0.3f, NoiseTarget::Density}};
-    for (const Row& r : octaves) p.density.octaves.push_back({r.volume, r.frequency, r.amplitude, r.target, {}});
+    for (const Row& r : octaves)
+        p.density.octaves.push_back({r.volume, r.frequency, r.amplitude, r.target, {}});
     return p;
 }
 

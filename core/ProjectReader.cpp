@@ -16,7 +16,10 @@
 namespace strata {
 namespace {
 
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), qsizetype(s.size())); }
+QString qs(std::string_view s)
+{
+    return QString::fromUtf8(s.data(), qsizetype(s.size()));
+}
 
 QString rangeText(double lo, double hi)
 {
@@ -46,7 +49,9 @@ struct Reader {
             return std::nullopt;
         }
         if (d < lo || d > hi) {
-            error(path, QStringLiteral("expected %1 in %2, got %3").arg(what, rangeText(lo, hi), json::describe(v)));
+            error(
+                path,
+                QStringLiteral("expected %1 in %2, got %3").arg(what, rangeText(lo, hi), json::describe(v)));
             return std::nullopt;
         }
         return d;
@@ -68,8 +73,8 @@ struct Reader {
             QStringList names;
             for (auto n : f.enumNames) names << qs(n);
             if (v.isString() && names.contains(v.toString())) return ParamValue{v.toString()};
-            error(path, QStringLiteral("expected one of %1, got %2").arg(names.join(QStringLiteral(", ")),
-                                                                        json::describe(v)));
+            error(path, QStringLiteral("expected one of %1, got %2")
+                            .arg(names.join(QStringLiteral(", ")), json::describe(v)));
             return std::nullopt;
         }
         case ParamType::Vec3: {
@@ -80,8 +85,8 @@ struct Reader {
             glm::dvec3 c;
             bool ok = true;
             for (int i = 0; i < 3; ++i) {
-                const auto d = number(v.toArray().at(i), QStringLiteral("%1[%2]").arg(path).arg(i), f.min, f.max,
-                                      false);
+                const auto d =
+                    number(v.toArray().at(i), QStringLiteral("%1[%2]").arg(path).arg(i), f.min, f.max, false);
                 ok = ok && d.has_value();
                 if (d) c[i] = *d;
             }
@@ -129,7 +134,8 @@ struct Reader {
         }
         const QJsonArray a = v.toArray();
         if (a.size() > def.maxCount) {
-            error(key, QStringLiteral("at most %1 entries are supported, got %2").arg(def.maxCount).arg(a.size()));
+            error(key,
+                  QStringLiteral("at most %1 entries are supported, got %2").arg(def.maxCount).arg(a.size()));
             return;
         }
         out.clear();
@@ -178,13 +184,18 @@ void collectUnknown(const QJsonObject& o, const QString& prefix, std::vector<Dia
 {
     for (auto it = o.begin(); it != o.end(); ++it) {
         const QString path = prefix.isEmpty() ? it.key() : prefix + QLatin1Char('.') + it.key();
-        if (it.value().isObject() && sectionNames().contains(path)) collectUnknown(it.value().toObject(), path, warnings);
-        else warnings.push_back({path, QStringLiteral("unknown key, kept as it is on save")});
+        if (it.value().isObject() && sectionNames().contains(path))
+            collectUnknown(it.value().toObject(), path, warnings);
+        else
+            warnings.push_back({path, QStringLiteral("unknown key, kept as it is on save")});
     }
 }
 
 // Migrations from older format versions, one step each, oldest first. Version 1 is the first.
-QJsonObject migrate(QJsonObject root, int /*fromVersion*/) { return root; }
+QJsonObject migrate(QJsonObject root, int /*fromVersion*/)
+{
+    return root;
+}
 
 } // namespace
 
@@ -194,22 +205,26 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
     Reader r{result.errors, baseDir};
 
     const QJsonValue format = input.value(QStringLiteral("format"));
-    if (format.isUndefined()) r.error(QStringLiteral("format"), QStringLiteral("missing (expected \"strata-project\")"));
+    if (format.isUndefined())
+        r.error(QStringLiteral("format"), QStringLiteral("missing (expected \"strata-project\")"));
     else if (format.toString() != QLatin1String(kProjectFormatName))
-        r.error(QStringLiteral("format"), QStringLiteral("expected \"strata-project\", got %1").arg(json::describe(format)));
+        r.error(QStringLiteral("format"),
+                QStringLiteral("expected \"strata-project\", got %1").arg(json::describe(format)));
     const QJsonValue versionValue = input.value(QStringLiteral("version"));
     if (versionValue.isUndefined()) {
-        r.error(QStringLiteral("version"), QStringLiteral("missing (expected an integer, at most %1)").arg(kProjectFormatVersion));
+        r.error(QStringLiteral("version"),
+                QStringLiteral("missing (expected an integer, at most %1)").arg(kProjectFormatVersion));
         return result;
     }
     const auto version = r.number(versionValue, QStringLiteral("version"), 1, 1e9, true);
     if (!version) return result;
     if (*version > kProjectFormatVersion) {
-        r.error(QStringLiteral("version"),
-                QStringLiteral("the file was written by a newer Strata (format version %1); this build reads "
-                               "versions up to %2, so it refuses the file rather than lose what it cannot read")
-                    .arg(int(*version))
-                    .arg(kProjectFormatVersion));
+        r.error(
+            QStringLiteral("version"),
+            QStringLiteral("the file was written by a newer Strata (format version %1); this build reads "
+                           "versions up to %2, so it refuses the file rather than lose what it cannot read")
+                .arg(int(*version))
+                .arg(kProjectFormatVersion));
         return result;
     }
     const QJsonObject root = migrate(input, int(*version));
@@ -222,7 +237,8 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
     if (!root.value(QStringLiteral("density")).isObject())
         r.error(QStringLiteral("density"), QStringLiteral("missing (every project needs a density model)"));
     else if (!root.value(QStringLiteral("density")).toObject().contains(QStringLiteral("preset")))
-        r.error(QStringLiteral("density.preset"), QStringLiteral("missing (expected sphere, torus, cascades or terrain)"));
+        r.error(QStringLiteral("density.preset"),
+                QStringLiteral("missing (expected sphere, torus, cascades or terrain)"));
 
     Project p = Project::defaults();
     r.fields(projectParams(), root, QString(), p);
@@ -244,7 +260,8 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
                                                             {"triplanar.z", &p.triplanar.z}};
     for (const auto& [key, name] : slots)
         if (!p.textureSets.empty() && !names.contains(*name))
-            result.warnings.push_back({QString::fromLatin1(key), QStringLiteral("no texture set named \"%1\"").arg(*name)});
+            result.warnings.push_back(
+                {QString::fromLatin1(key), QStringLiteral("no texture set named \"%1\"").arg(*name)});
     if (result.errors.empty()) result.project = std::move(p);
     return result;
 }
@@ -271,8 +288,9 @@ std::vector<Diagnostic> validateProject(const Project& p)
         const auto& g = p.grid;
         errors.push_back(
             {QStringLiteral("grid"),
-             QStringLiteral("%1 x %2 x %3 blocks of %4^3 voxels would need %5 GiB for the density grid and the "
-                            "mesher; the budget is %6 GiB (lower grid.voxelsPerBlock or the block counts)")
+             QStringLiteral(
+                 "%1 x %2 x %3 blocks of %4^3 voxels would need %5 GiB for the density grid and the "
+                 "mesher; the budget is %6 GiB (lower grid.voxelsPerBlock or the block counts)")
                  .arg(g.blocksX)
                  .arg(g.blocksY)
                  .arg(g.blocksZ)
@@ -284,8 +302,10 @@ std::vector<Diagnostic> validateProject(const Project& p)
     for (size_t i = 0; i < p.textureSets.size(); ++i) {
         const QString path = QStringLiteral("textureSets[%1].name").arg(i);
         const QString& name = p.textureSets[i].name;
-        if (name.isEmpty()) errors.push_back({path, QStringLiteral("missing (every texture set needs a name)")});
-        else if (names.contains(name)) errors.push_back({path, QStringLiteral("\"%1\" is used twice").arg(name)});
+        if (name.isEmpty())
+            errors.push_back({path, QStringLiteral("missing (every texture set needs a name)")});
+        else if (names.contains(name))
+            errors.push_back({path, QStringLiteral("\"%1\" is used twice").arg(name)});
         names.insert(name);
     }
     return errors;
@@ -294,7 +314,8 @@ std::vector<Diagnostic> validateProject(const Project& p)
 double gridMemoryBytes(const GridSettings& g)
 {
     const double n = double(g.voxelsPerBlock);
-    const double px = double(g.blocksX) * n + 1, py = double(g.blocksY) * n + 1, pz = double(g.blocksZ) * n + 1;
+    const double px = double(g.blocksX) * n + 1, py = double(g.blocksY) * n + 1,
+                 pz = double(g.blocksZ) * n + 1;
     // 4 bytes per density sample, plus the mesher's per-row spans (12 bytes per row of samples).
     return px * py * pz * 4.0 + py * pz * 12.0;
 }
@@ -310,13 +331,13 @@ std::optional<QJsonObject> parseDocument(const QByteArray& bytes, std::vector<Di
         const QByteArray before = bytes.left(err.offset);
         const qsizetype line = before.count('\n') + 1;
         const qsizetype column = err.offset - (before.lastIndexOf('\n') + 1) + 1;
-        errors.push_back({QString(), QStringLiteral("not valid JSON at line %1, column %2: %3%4")
-                                           .arg(line)
-                                           .arg(column)
-                                           .arg(err.errorString(),
-                                                err.offset >= bytes.size() - 1
-                                                    ? QStringLiteral(" (the file looks truncated)")
-                                                    : QString())});
+        errors.push_back(
+            {QString(), QStringLiteral("not valid JSON at line %1, column %2: %3%4")
+                            .arg(line)
+                            .arg(column)
+                            .arg(err.errorString(), err.offset >= bytes.size() - 1
+                                                        ? QStringLiteral(" (the file looks truncated)")
+                                                        : QString())});
         return std::nullopt;
     }
     if (!doc.isObject()) {
@@ -353,9 +374,10 @@ ProjectLoad loadProject(const QString& path, const QStringList& overrides)
         return r;
     }
     if (file.size() > kMaxProjectFileBytes) {
-        r.errors.push_back({QString(), QStringLiteral("%1 MiB is too large for a project file (at most %2 MiB)")
-                                           .arg(double(file.size()) / (1024.0 * 1024), 0, 'f', 1)
-                                           .arg(kMaxProjectFileBytes / (1024 * 1024))});
+        r.errors.push_back(
+            {QString(), QStringLiteral("%1 MiB is too large for a project file (at most %2 MiB)")
+                            .arg(double(file.size()) / (1024.0 * 1024), 0, 'f', 1)
+                            .arg(kMaxProjectFileBytes / (1024 * 1024))});
         return r;
     }
     return parseWithOverrides(file.readAll(), QFileInfo(path).absolutePath(), overrides);

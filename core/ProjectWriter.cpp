@@ -18,7 +18,10 @@
 namespace strata {
 namespace {
 
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), qsizetype(s.size())); }
+QString qs(std::string_view s)
+{
+    return QString::fromUtf8(s.data(), qsizetype(s.size()));
+}
 
 // Model values are floats; write the shortest decimal that reads back as the same float ("0.8", not
 // "0.800000011920929"), so project files stay readable and diff cleanly.
@@ -33,14 +36,15 @@ QJsonValue number(double d)
     return QJsonValue(std::strtod(buf, nullptr));
 }
 
-template <class Owner>
-QJsonValue toJson(const FieldDef<Owner>& f, const Owner& o, const QDir& base)
+template <class Owner> QJsonValue toJson(const FieldDef<Owner>& f, const Owner& o, const QDir& base)
 {
     const ParamValue v = f.get(o);
     switch (f.type) {
     case ParamType::Float:
-    case ParamType::Int: return number(std::get<double>(v));
-    case ParamType::Bool: return std::get<bool>(v);
+    case ParamType::Int:
+        return number(std::get<double>(v));
+    case ParamType::Bool:
+        return std::get<bool>(v);
     case ParamType::Vec3: {
         const auto c = std::get<glm::dvec3>(v);
         return QJsonArray{number(c.x), number(c.y), number(c.z)};
@@ -50,13 +54,15 @@ QJsonValue toJson(const FieldDef<Owner>& f, const Owner& o, const QDir& base)
         return path.isEmpty() ? path : base.relativeFilePath(path);
     }
     case ParamType::Enum:
-    case ParamType::String: return std::get<QString>(v);
+    case ParamType::String:
+        return std::get<QString>(v);
     }
     return {};
 }
 
 template <class Element>
-QJsonArray listToJson(const std::vector<Element>& list, std::span<const FieldDef<Element>> table, const QDir& base)
+QJsonArray listToJson(const std::vector<Element>& list, std::span<const FieldDef<Element>> table,
+                      const QDir& base)
 {
     QJsonArray a;
     for (const Element& e : list) {
@@ -76,9 +82,12 @@ QJsonObject projectToJson(const Project& p, const QString& baseDir)
     root.insert(QStringLiteral("format"), QLatin1String(kProjectFormatName));
     root.insert(QStringLiteral("version"), kProjectFormatVersion);
     for (const auto& f : projectParams()) json::set(root, *json::splitPath(qs(f.key)), toJson(f, p, base));
-    json::set(root, *json::splitPath(qs(kPillarList.key)), listToJson(p.density.pillars, pillarFields(), base));
-    json::set(root, *json::splitPath(qs(kOctaveList.key)), listToJson(p.density.octaves, octaveFields(), base));
-    json::set(root, *json::splitPath(qs(kTextureSetList.key)), listToJson(p.textureSets, textureSetFields(), base));
+    json::set(root, *json::splitPath(qs(kPillarList.key)),
+              listToJson(p.density.pillars, pillarFields(), base));
+    json::set(root, *json::splitPath(qs(kOctaveList.key)),
+              listToJson(p.density.octaves, octaveFields(), base));
+    json::set(root, *json::splitPath(qs(kTextureSetList.key)),
+              listToJson(p.textureSets, textureSetFields(), base));
     return root;
 }
 
@@ -96,7 +105,8 @@ std::optional<QString> saveProject(const Project& p, const QString& path)
     if (!check.ok()) {
         QStringList problems;
         for (const auto& e : check.errors) problems << e.toString();
-        return QStringLiteral("%1: not saved, the project is invalid: %2").arg(path, problems.join(QStringLiteral("; ")));
+        return QStringLiteral("%1: not saved, the project is invalid: %2")
+            .arg(path, problems.join(QStringLiteral("; ")));
     }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
@@ -119,7 +129,8 @@ std::optional<QString> saveProject(const Project& p, const QString& path)
 
 namespace {
 
-template <class Owner> const FieldDef<Owner>* findField(std::span<const FieldDef<Owner>> table, const QString& key)
+template <class Owner>
+const FieldDef<Owner>* findField(std::span<const FieldDef<Owner>> table, const QString& key)
 {
     for (const auto& f : table)
         if (qs(f.key) == key) return &f;
@@ -148,7 +159,8 @@ QJsonValue typedValue(ParamType type, const QString& text)
     }
     case ParamType::Enum:
     case ParamType::String:
-    case ParamType::Path: return text;
+    case ParamType::Path:
+        return text;
     }
     return text;
 }
@@ -167,15 +179,19 @@ std::optional<QString> applyOverride(QJsonObject& root, const QString& assignmen
     std::optional<ParamType> type;
     if (const ProjectParam* p = findProjectParam(key.toStdString())) type = p->type;
     // A list element's field: "<list>[i].<field>".
-    const std::pair<const ListDef*, int> lists[] = {{&kPillarList, 0}, {&kOctaveList, 1}, {&kTextureSetList, 2}};
+    const std::pair<const ListDef*, int> lists[] = {
+        {&kPillarList, 0}, {&kOctaveList, 1}, {&kTextureSetList, 2}};
     for (const auto& [list, which] : lists) {
         const QString prefix = qs(list->key) + QLatin1Char('[');
         if (type || !key.startsWith(prefix) || steps->size() < 2) continue;
         const QString field = steps->last();
         const ParamType* t = nullptr;
-        if (which == 0) { if (auto f = findField(pillarFields(), field)) t = &f->type; }
-        else if (which == 1) { if (auto f = findField(octaveFields(), field)) t = &f->type; }
-        else if (auto f = findField(textureSetFields(), field)) t = &f->type;
+        if (which == 0) {
+            if (auto f = findField(pillarFields(), field)) t = &f->type;
+        } else if (which == 1) {
+            if (auto f = findField(octaveFields(), field)) t = &f->type;
+        } else if (auto f = findField(textureSetFields(), field))
+            t = &f->type;
         if (!t) return QStringLiteral("--set %1: %2 has no field '%3'").arg(key, qs(list->key), field);
         type = *t;
         // A list the document leaves out is the default list: index into that.

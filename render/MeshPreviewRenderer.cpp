@@ -18,8 +18,9 @@ bool MeshPreviewRenderer::initialize()
     error_.clear();
     const int major = epoxy_gl_version() / 10, minor = epoxy_gl_version() % 10;
     if (major * 10 + minor < kRequiredMajor * 10 + kRequiredMinor) {
-        error_ = "Strata needs OpenGL " + std::to_string(kRequiredMajor) + "." + std::to_string(kRequiredMinor) +
-                 " core; this context is OpenGL " + std::to_string(major) + "." + std::to_string(minor) + " (" +
+        error_ = "Strata needs OpenGL " + std::to_string(kRequiredMajor) + "." +
+                 std::to_string(kRequiredMinor) + " core; this context is OpenGL " + std::to_string(major) +
+                 "." + std::to_string(minor) + " (" +
                  reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + ")";
         return false;
     }
@@ -60,10 +61,11 @@ void MeshPreviewRenderer::upload(const Mesh& mesh)
         o[6] = mesh.ao.empty() ? 1.0f : mesh.ao[v];
     }
     glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), GL_STATIC_DRAW);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(),
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(),
                  GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
     indexCount_ = mesh.indices.size();
 }
 
@@ -88,7 +90,8 @@ void MeshPreviewRenderer::render(const PreviewFrame& f)
     glDisable(GL_CULL_FACE); // cut-open volumes show their inside at the grid boundary
     const float aspect = float(f.width) / float(std::max(f.height, 1));
     const float far = std::max(100.0f, f.camera.distance * 4.0f);
-    const glm::mat4 vp = OrbitCamera::projection(f.camera, aspect, far * 1e-4f, far) * OrbitCamera::view(f.camera);
+    const glm::mat4 vp =
+        OrbitCamera::projection(f.camera, aspect, far * 1e-4f, far) * OrbitCamera::view(f.camera);
     const float az = glm::radians(f.light.azimuth), el = glm::radians(f.light.elevation);
     const glm::vec3 sun(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
     const glm::vec3 eye = OrbitCamera::eye(f.camera);

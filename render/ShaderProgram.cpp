@@ -101,7 +101,10 @@ std::string annotateShaderLog(const std::string& log, const std::vector<std::str
     return out + log.substr(last);
 }
 
-ShaderProgram::~ShaderProgram() { release(); }
+ShaderProgram::~ShaderProgram()
+{
+    release();
+}
 
 void ShaderProgram::release()
 {

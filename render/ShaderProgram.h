@@ -10,8 +10,8 @@
 namespace strata::render {
 
 struct ShaderSource {
-    std::string text;                  // with includes expanded and #line directives
-    std::vector<std::string> files;    // #line source-string numbers -> file names
+    std::string text;               // with includes expanded and #line directives
+    std::vector<std::string> files; // #line source-string numbers -> file names
 };
 
 // Reads :/shaders/NAME and expands includes (each file once per program). Throws nothing: a missing

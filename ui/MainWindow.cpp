@@ -29,7 +29,8 @@ MainWindow::MainWindow(QWidget* parent)
 
     meshLabel_ = new QLabel(tr("No project"), this);
     mesherLabel_ = new QLabel(tr("CPU mesher"), this);
-    mesherLabel_->setToolTip(tr("The terrain is polygonised on the CPU; the GPU mesher arrives with the terrain renderer."));
+    mesherLabel_->setToolTip(
+        tr("The terrain is polygonised on the CPU; the GPU mesher arrives with the terrain renderer."));
     busy_ = new QProgressBar(this);
     busy_->setRange(0, 0); // indeterminate: a build has no meaningful percentage
     busy_->setMaximumWidth(120);
@@ -42,7 +43,8 @@ MainWindow::MainWindow(QWidget* parent)
     connect(rebuilder_, &TerrainRebuilder::started, this, [this] { busy_->setVisible(true); });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
     connect(viewport_, &TerrainViewport::glFailed, this, &MainWindow::showGlFailure);
-    connect(viewport_, &TerrainViewport::cameraChanged, this, [this](const CameraSettings& c) { project_.camera = c; });
+    connect(viewport_, &TerrainViewport::cameraChanged, this,
+            [this](const CameraSettings& c) { project_.camera = c; });
     createMenus();
     setWindowTitle(tr("Strata"));
 }
@@ -67,12 +69,17 @@ void MainWindow::createMenus()
     QAction* frame = view->addAction(tr("&Frame All"), viewport_, &TerrainViewport::frameAll);
     frame->setObjectName(QStringLiteral("actionFrameAll"));
     frame->setShortcut(Qt::Key_F);
-    view->addAction(tr("&Reset Camera"), this, [this] { viewport_->setCamera(Project::defaults().camera); });
+    // Back to the camera the project file holds.
+    view->addAction(tr("&Reset Camera"), this, [this] {
+        project_.camera = savedCamera_;
+        viewport_->setCamera(savedCamera_);
+    });
     view->addSeparator();
     auto* group = new QActionGroup(this);
-    const std::pair<QString, DebugView> modes[] = {{tr("&Shaded"), DebugView::Shaded},
-                                                   {tr("&Normals as Colour"), DebugView::Normals},
-                                                   {tr("&Ambient Occlusion Only"), DebugView::AmbientOcclusion}};
+    const std::pair<QString, DebugView> modes[] = {
+        {tr("&Shaded"), DebugView::Shaded},
+        {tr("&Normals as Colour"), DebugView::Normals},
+        {tr("&Ambient Occlusion Only"), DebugView::AmbientOcclusion}};
     int key = Qt::Key_1;
     for (const auto& [label, mode] : modes) {
         QAction* a = view->addAction(label);
@@ -99,11 +106,14 @@ bool MainWindow::openProject(const QString& path)
         box.setDetailedText(lines.join(QLatin1Char('\n')));
         box.setInformativeText(lines.mid(0, 5).join(QLatin1Char('\n')));
         box.setObjectName(QStringLiteral("openErrorBox"));
-        if (qEnvironmentVariableIsSet("STRATA_NO_DIALOGS")) statusBar()->showMessage(lines.join(QStringLiteral("; ")));
-        else box.exec();
+        if (qEnvironmentVariableIsSet("STRATA_NO_DIALOGS"))
+            statusBar()->showMessage(lines.join(QStringLiteral("; ")));
+        else
+            box.exec();
         return false;
     }
     project_ = *r.project;
+    savedCamera_ = project_.camera;
     path_ = path;
     setWindowTitle(tr("%1 - Strata").arg(QFileInfo(path).fileName()));
     viewport_->setCamera(project_.camera);
@@ -111,7 +121,8 @@ bool MainWindow::openProject(const QString& path)
     viewport_->setDebugView(project_.view.debug);
     viewport_->setFallbackBounds(project_.grid.boundsMin, project_.grid.boundsMax);
     meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));
-    for (const Diagnostic& w : r.warnings) statusBar()->showMessage(tr("Warning: %1").arg(w.toString()), 8000);
+    for (const Diagnostic& w : r.warnings)
+        statusBar()->showMessage(tr("Warning: %1").arg(w.toString()), 8000);
     rebuilder_->request(project_);
     return true;
 }
@@ -132,14 +143,16 @@ void MainWindow::onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuil
     viewport_->setMesh(std::move(mesh));
 }
 
-QString MainWindow::meshStatus() const { return meshLabel_->text(); }
+QString MainWindow::meshStatus() const
+{
+    return meshLabel_->text();
+}
 
 void MainWindow::showGlFailure(const QString& message)
 {
     mesherLabel_->setText(tr("OpenGL unavailable"));
     statusBar()->showMessage(message);
-    if (!qEnvironmentVariableIsSet("STRATA_NO_DIALOGS"))
-        QMessageBox::critical(this, tr("OpenGL"), message);
+    if (!qEnvironmentVariableIsSet("STRATA_NO_DIALOGS")) QMessageBox::critical(this, tr("OpenGL"), message);
 }
 
 } // namespace strata::ui

@@ -42,6 +42,7 @@ private:
     void showGlFailure(const QString& message);
 
     Project project_;
+    CameraSettings savedCamera_; // as the project file has it
     QString path_;
     TerrainViewport* viewport_ = nullptr;
     TerrainRebuilder* rebuilder_ = nullptr;

@@ -51,7 +51,8 @@ void TerrainRebuilder::run()
             pending_.reset();
             building_ = true;
         }
-        QMetaObject::invokeMethod(this, [this] { Q_EMIT started(); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this] { Q_EMIT started(); }, Qt::QueuedConnection);
         auto mesh = std::make_shared<Mesh>();
         const TerrainBuildStats stats = builder.build(project, *mesh);
         {

@@ -45,7 +45,8 @@ void TerrainViewport::releaseGl()
 void TerrainViewport::initializeGL()
 {
     // Free GL objects while the context still exists (it can go before the widget does).
-    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &TerrainViewport::releaseGl, Qt::UniqueConnection);
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &TerrainViewport::releaseGl,
+            Qt::UniqueConnection);
     if (!renderer_->initialize()) {
         glError_ = QString::fromStdString(renderer_->error());
         Q_EMIT glFailed(glError_);
@@ -146,12 +147,17 @@ void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
     lastMouse_ = p;
     CameraSettings c = camera_;
     const bool pan = (e->buttons() & Qt::MiddleButton) || (e->modifiers() & Qt::ShiftModifier);
-    if (pan) OrbitCamera::pan(c, float(d.x()), float(d.y()), float(height()));
-    else OrbitCamera::orbit(c, -float(d.x()) * kOrbitDegreesPerPixel, float(d.y()) * kOrbitDegreesPerPixel);
+    if (pan)
+        OrbitCamera::pan(c, float(d.x()), float(d.y()), float(height()));
+    else
+        OrbitCamera::orbit(c, -float(d.x()) * kOrbitDegreesPerPixel, float(d.y()) * kOrbitDegreesPerPixel);
     changeCamera(c);
 }
 
-void TerrainViewport::mouseReleaseEvent(QMouseEvent*) { dragging_ = false; }
+void TerrainViewport::mouseReleaseEvent(QMouseEvent*)
+{
+    dragging_ = false;
+}
 
 void TerrainViewport::wheelEvent(QWheelEvent* e)
 {

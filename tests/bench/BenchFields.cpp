@@ -29,7 +29,8 @@ ScalarField build(const std::string& name)
     if (name == "gyroid256") {
         const float hi = 8.0f * float(M_PI);
         return sample(glm::ivec3(256), glm::vec3(0), glm::vec3(hi), [](glm::vec3 p) {
-            return std::sin(p.x) * std::cos(p.y) + std::sin(p.y) * std::cos(p.z) + std::sin(p.z) * std::cos(p.x);
+            return std::sin(p.x) * std::cos(p.y) + std::sin(p.y) * std::cos(p.z) +
+                   std::sin(p.z) * std::cos(p.x);
         });
     }
     // cascades: the project defaults (DESIGN.md's coefficients) without noise octaves.
@@ -59,8 +60,11 @@ RawField rawStandardField(const std::string& name)
 {
     const ScalarField& f = standardField(name);
     const GridGeometry& g = f.geometry;
-    return {f.values.data(), f.values.size(), {g.points.x, g.points.y, g.points.z},
-            {g.origin.x, g.origin.y, g.origin.z}, {g.spacing.x, g.spacing.y, g.spacing.z}};
+    return {f.values.data(),
+            f.values.size(),
+            {g.points.x, g.points.y, g.points.z},
+            {g.origin.x, g.origin.y, g.origin.z},
+            {g.spacing.x, g.spacing.y, g.spacing.z}};
 }
 
 } // namespace strata::bench

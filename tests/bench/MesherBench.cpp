@@ -54,10 +54,16 @@ void registerMeshing()
     for (int field = 0; field < 3; ++field) {
         for (int threads : threadCounts) {
             benchmark::RegisterBenchmark("BM_Mesh", BM_Mesh)
-                ->Args({field, threads})->ArgNames({"field", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+                ->Args({field, threads})
+                ->ArgNames({"field", "threads"})
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
 #ifdef STRATA_HAVE_VTK_PEER
             benchmark::RegisterBenchmark("BM_VtkFlyingEdges", BM_VtkFlyingEdges)
-                ->Args({field, threads})->ArgNames({"field", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+                ->Args({field, threads})
+                ->ArgNames({"field", "threads"})
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime();
 #endif
         }
     }
@@ -78,7 +84,12 @@ void BM_DensityDefaultProject(benchmark::State& state)
     state.counters["Mvoxels/s"] =
         benchmark::Counter(double(g.pointCount()) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_DensityDefaultProject)->Arg(1)->Arg(0)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DensityDefaultProject)
+    ->Arg(1)
+    ->Arg(0)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Meshing the default project's field (with noise), for the density-versus-meshing ratio.
 void BM_MeshDefaultProject(benchmark::State& state)
@@ -95,7 +106,12 @@ void BM_MeshDefaultProject(benchmark::State& state)
     }
     state.counters["triangles"] = double(mesh.triangleCount());
 }
-BENCHMARK(BM_MeshDefaultProject)->Arg(1)->Arg(0)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MeshDefaultProject)
+    ->Arg(1)
+    ->Arg(0)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_AmbientOcclusionDefaultProject(benchmark::State& state)
 {

@@ -49,13 +49,17 @@ TEST(Cli, HelpAndVersion)
 TEST(Cli, ValidateAcceptsTheBundledProjectsAndListsEveryProblem)
 {
     for (const char* name : {"cascades", "sphere", "torus", "terrain"}) {
-        const CommandResult r = strata({"validate", QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/%1.strata.json").arg(QLatin1String(name))});
+        const CommandResult r =
+            strata({"validate", QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/%1.strata.json")
+                                    .arg(QLatin1String(name))});
         EXPECT_EQ(r.exitCode, 0) << name << r.err.toStdString();
         EXPECT_TRUE(r.out.contains("valid"));
     }
-    const CommandResult bad = strata({"validate", kCascades, "--set", "density.shelf=abc", "--set", "camera.fovY=500"});
+    const CommandResult bad =
+        strata({"validate", kCascades, "--set", "density.shelf=abc", "--set", "camera.fovY=500"});
     EXPECT_EQ(bad.exitCode, 1);
-    EXPECT_TRUE(bad.err.contains(kCascades + ": density.shelf: expected a number, got \"abc\"")) << bad.err.toStdString();
+    EXPECT_TRUE(bad.err.contains(kCascades + ": density.shelf: expected a number, got \"abc\""))
+        << bad.err.toStdString();
     EXPECT_TRUE(bad.err.contains("camera.fovY: expected a number in [5, 120], got 500"));
     const CommandResult missing = strata({"validate", "/nonexistent/p.json"});
     EXPECT_EQ(missing.exitCode, 1);

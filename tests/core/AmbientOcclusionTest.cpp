@@ -3,8 +3,8 @@
 #include "MarchingCubesMesher.h"
 #include "Project.h"
 
-#include <gtest/gtest.h>
 #include <glm/glm.hpp>
+#include <gtest/gtest.h>
 
 namespace strata {
 namespace {
@@ -18,7 +18,8 @@ TEST(AmbientOcclusion, DirectionsAreUnitAndWellSpread)
     for (size_t i = 0; i < dirs.size(); ++i) {
         EXPECT_NEAR(glm::length(dirs[i]), 1.0f, 1e-5f);
         sum += dirs[i];
-        for (size_t j = i + 1; j < dirs.size(); ++j) closest = std::min(closest, glm::distance(dirs[i], dirs[j]));
+        for (size_t j = i + 1; j < dirs.size(); ++j)
+            closest = std::min(closest, glm::distance(dirs[i], dirs[j]));
     }
     EXPECT_LT(glm::length(sum), 0.1f) << "balanced over the sphere";
     // 32 points on a unit sphere: the best packing's nearest pair is ~0.64 apart; accept 0.5.
@@ -52,7 +53,7 @@ TEST(AmbientOcclusion, OpenSurfacesAreLitAndEnclosedOnesDark)
                 const glm::vec3 p = pit.geometry.position(i, j, k);
                 const float ground = -p.y;
                 const float hole = 0.15f - glm::length(glm::vec2(p.x, p.z)); // a shaft of radius 0.15
-                pit.values[pit.index(i, j, k)] = std::min(ground, -hole) ;
+                pit.values[pit.index(i, j, k)] = std::min(ground, -hole);
             }
     const DensityKernel flat(d);
     Mesh pm = mesher.mesh(pit);
@@ -71,7 +72,8 @@ TEST(AmbientOcclusion, OpenSurfacesAreLitAndEnclosedOnesDark)
     Mesh half = pm;
     ao.strength = 0.5f;
     computeAmbientOcclusion(pit, flat, ao, half);
-    for (size_t v = 0; v < pm.vertexCount(); v += 97) EXPECT_NEAR(1.0f - half.ao[v], 0.5f * (1.0f - pm.ao[v]), 1e-5f);
+    for (size_t v = 0; v < pm.vertexCount(); v += 97)
+        EXPECT_NEAR(1.0f - half.ao[v], 0.5f * (1.0f - pm.ao[v]), 1e-5f);
 }
 
 } // namespace

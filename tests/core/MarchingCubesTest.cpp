@@ -5,8 +5,8 @@
 #include "MarchingCubesTables.h"
 #include "TestFields.h"
 
-#include <gtest/gtest.h>
 #include <glm/glm.hpp>
+#include <gtest/gtest.h>
 
 #include <bit>
 
@@ -35,13 +35,15 @@ TEST(MarchingCubesTables, EveryCrossedEdgeIsUsedAndComplementsAgree)
     for (int c = 0; c < 256; ++c) {
         uint16_t crossed = 0;
         for (int e = 0; e < 12; ++e) {
-            const bool a = (c >> mc::kEdgeCorners[size_t(e)][0]) & 1, b = (c >> mc::kEdgeCorners[size_t(e)][1]) & 1;
+            const bool a = (c >> mc::kEdgeCorners[size_t(e)][0]) & 1,
+                       b = (c >> mc::kEdgeCorners[size_t(e)][1]) & 1;
             if (a != b) crossed = uint16_t(crossed | (1u << e));
         }
         EXPECT_EQ(t.edgeMask[size_t(c)], crossed) << "case " << c;
         uint16_t used = 0;
         ASSERT_LE(t.triangleCount[size_t(c)], mc::kMaxTriangles);
-        for (int k = 0; k < t.triangleCount[size_t(c)] * 3; ++k) used = uint16_t(used | (1u << t.triangles[size_t(c)][size_t(k)]));
+        for (int k = 0; k < t.triangleCount[size_t(c)] * 3; ++k)
+            used = uint16_t(used | (1u << t.triangles[size_t(c)][size_t(k)]));
         EXPECT_EQ(used, crossed) << "case " << c << " must use exactly its crossed edges";
         // Every loop of n crossed edges gives n - 2 triangles, so counts are popcount - 2 * loops.
         EXPECT_EQ((std::popcount(unsigned(crossed)) - t.triangleCount[size_t(c)]) % 2, 0) << "case " << c;
@@ -96,11 +98,13 @@ TEST(MarchingCubesMesher, TorusHasEulerCharacteristicZero)
 TEST(MarchingCubesMesher, TrianglesDoNotDependOnBlockSizeOrThreads)
 {
     // A torus off-centre so block seams cut it in many places.
-    const ScalarField f = test::sampleField(glm::ivec3(61, 47, 53), glm::vec3(-1), glm::vec3(1), [](glm::vec3 p) {
-        const glm::vec3 q = p - glm::vec3(0.07f, -0.05f, 0.03f);
-        const float ring = glm::length(glm::vec2(q.x, q.z)) - 0.55f;
-        return 0.3f - glm::length(glm::vec2(ring, q.y)) + 0.05f * std::sin(9.0f * p.x) * std::cos(7.0f * p.z);
-    });
+    const ScalarField f =
+        test::sampleField(glm::ivec3(61, 47, 53), glm::vec3(-1), glm::vec3(1), [](glm::vec3 p) {
+            const glm::vec3 q = p - glm::vec3(0.07f, -0.05f, 0.03f);
+            const float ring = glm::length(glm::vec2(q.x, q.z)) - 0.55f;
+            return 0.3f - glm::length(glm::vec2(ring, q.y)) +
+                   0.05f * std::sin(9.0f * p.x) * std::cos(7.0f * p.z);
+        });
     MarchingCubesMesher mesher;
     const Mesh reference = mesher.mesh(f, {1, 1000}); // one block, one thread
     const auto expected = test::canonicalTriangles(reference);
@@ -108,8 +112,10 @@ TEST(MarchingCubesMesher, TrianglesDoNotDependOnBlockSizeOrThreads)
     for (int blockCells : {5, 7, 16, 48}) {
         for (int threads : {1, 2, 3}) {
             const Mesh m = mesher.mesh(f, {threads, blockCells});
-            EXPECT_EQ(m.vertexCount(), reference.vertexCount()) << "block " << blockCells << ", threads " << threads;
-            EXPECT_EQ(test::canonicalTriangles(m), expected) << "block " << blockCells << ", threads " << threads;
+            EXPECT_EQ(m.vertexCount(), reference.vertexCount())
+                << "block " << blockCells << ", threads " << threads;
+            EXPECT_EQ(test::canonicalTriangles(m), expected)
+                << "block " << blockCells << ", threads " << threads;
             const test::Topology t = test::topology(m);
             EXPECT_EQ(t.boundaryEdges, 0u) << "unwelded seam, block " << blockCells;
         }
@@ -119,8 +125,8 @@ TEST(MarchingCubesMesher, TrianglesDoNotDependOnBlockSizeOrThreads)
 TEST(MarchingCubesMesher, SurfaceOpenAtTheGridBoundaryIsOpenThere)
 {
     // A plane y = 0.1 crossing the whole volume: a grid-sized sheet with a boundary but no inner holes.
-    const ScalarField f =
-        test::sampleField(glm::ivec3(20), glm::vec3(-1), glm::vec3(1), [](glm::vec3 p) { return 0.1f - p.y; });
+    const ScalarField f = test::sampleField(glm::ivec3(20), glm::vec3(-1), glm::vec3(1),
+                                            [](glm::vec3 p) { return 0.1f - p.y; });
     MarchingCubesMesher mesher;
     const Mesh m = mesher.mesh(f, {2, 6});
     EXPECT_EQ(m.triangleCount(), size_t(19 * 19 * 2));
@@ -131,8 +137,14 @@ TEST(MarchingCubesMesher, SurfaceOpenAtTheGridBoundaryIsOpenThere)
 TEST(MarchingCubesMesher, EmptyAndFullFieldsGiveNoTriangles)
 {
     MarchingCubesMesher mesher;
-    EXPECT_TRUE(mesher.mesh(test::sampleField(glm::ivec3(9), glm::vec3(-1), glm::vec3(1), [](glm::vec3) { return -1.0f; })).empty());
-    EXPECT_TRUE(mesher.mesh(test::sampleField(glm::ivec3(9), glm::vec3(-1), glm::vec3(1), [](glm::vec3) { return 1.0f; })).empty());
+    EXPECT_TRUE(mesher
+                    .mesh(test::sampleField(glm::ivec3(9), glm::vec3(-1), glm::vec3(1),
+                                            [](glm::vec3) { return -1.0f; }))
+                    .empty());
+    EXPECT_TRUE(mesher
+                    .mesh(test::sampleField(glm::ivec3(9), glm::vec3(-1), glm::vec3(1),
+                                            [](glm::vec3) { return 1.0f; }))
+                    .empty());
     ScalarField tooSmall;
     tooSmall.resize(GridGeometry::spanning(glm::ivec3(1, 5, 5), glm::vec3(0), glm::vec3(1)));
     EXPECT_TRUE(mesher.mesh(tooSmall).empty());

@@ -1,8 +1,8 @@
 // The parameter table is the one source of truth: it must be self-consistent, match the defaults the
 // project applies, and match docs/project-format.md.
 
-#include "ParamReference.h"
 #include "ParamTable.h"
+#include "ParamReference.h"
 
 #include <QFile>
 #include <QSet>
@@ -36,18 +36,21 @@ template <class Owner> void checkTable(std::span<const FieldDef<Owner>> table, c
         }
         if (f.type == ParamType::Enum) {
             bool found = false;
-            for (auto n : f.enumNames) found = found || QString::fromUtf8(n.data(), qsizetype(n.size())) == std::get<QString>(f.defaultValue);
+            for (auto n : f.enumNames)
+                found = found ||
+                        QString::fromUtf8(n.data(), qsizetype(n.size())) == std::get<QString>(f.defaultValue);
             EXPECT_TRUE(found) << "default is one of the names";
         }
         // set then get returns the value (rounded to the member's float): the accessors address one member.
         Owner o{};
         f.set(o, f.defaultValue);
         const ParamValue back = f.get(o);
-        if (const double* d = std::get_if<double>(&back)) EXPECT_EQ(*d, double(float(std::get<double>(f.defaultValue))));
+        if (const double* d = std::get_if<double>(&back))
+            EXPECT_EQ(*d, double(float(std::get<double>(f.defaultValue))));
         else if (const auto* v = std::get_if<glm::dvec3>(&back)) {
             for (int a = 0; a < 3; ++a) EXPECT_NEAR((*v)[a], std::get<glm::dvec3>(f.defaultValue)[a], 1e-6);
-        }
-        else EXPECT_EQ(back, f.defaultValue);
+        } else
+            EXPECT_EQ(back, f.defaultValue);
     }
 }
 

@@ -36,7 +36,8 @@ QString errorsOf(const ProjectLoad& r)
 // A minimal valid document with `edit` applied.
 ProjectLoad loadWith(const std::function<void(QJsonObject&)>& edit)
 {
-    QJsonObject root{{"format", "strata-project"}, {"version", 1}, {"density", QJsonObject{{"preset", "cascades"}}}};
+    QJsonObject root{
+        {"format", "strata-project"}, {"version", 1}, {"density", QJsonObject{{"preset", "cascades"}}}};
     edit(root);
     return parseProject(QJsonDocument(root).toJson(), QStringLiteral("/projects"));
 }
@@ -52,13 +53,16 @@ QJsonObject withDensity(QJsonObject root, const char* key, const QJsonValue& v)
 TEST(ProjectFile, BundledProjectsLoadCleanly)
 {
     for (const char* name : {"cascades", "sphere", "torus", "terrain"}) {
-        const ProjectLoad r = loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/%1.strata.json").arg(QLatin1String(name)));
+        const ProjectLoad r = loadProject(
+            QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/%1.strata.json").arg(QLatin1String(name)));
         EXPECT_TRUE(r.ok()) << name << ": " << errorsOf(r).toStdString();
         EXPECT_TRUE(r.warnings.empty()) << name;
     }
-    const ProjectLoad cascades = loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json"));
+    const ProjectLoad cascades =
+        loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json"));
     ASSERT_TRUE(cascades.ok());
-    EXPECT_EQ(cascades.project->density, Project::defaults().density) << "the bundled default is the defaults";
+    EXPECT_EQ(cascades.project->density, Project::defaults().density)
+        << "the bundled default is the defaults";
 }
 
 TEST(ProjectFile, SaveAndLoadRoundTripsEveryField)
@@ -71,8 +75,14 @@ TEST(ProjectFile, SaveAndLoadRoundTripsEveryField)
     p.density.octaves[1].target = NoiseTarget::Density;
     p.camera.target = {0.5f, -1.0f, 2.0f};
     p.view.debug = DebugView::Normals;
-    p.textureSets.push_back({"rock", dir.filePath("tex/rock_albedo.png"), dir.filePath("tex/rock_normal.png"),
-                             dir.filePath("tex/rock_height.exr"), {}, {}, "sRGB", {}});
+    p.textureSets.push_back({"rock",
+                             dir.filePath("tex/rock_albedo.png"),
+                             dir.filePath("tex/rock_normal.png"),
+                             dir.filePath("tex/rock_height.exr"),
+                             {},
+                             {},
+                             "sRGB",
+                             {}});
     const QString path = dir.filePath("p.strata.json");
     ASSERT_EQ(saveProject(p, path), std::nullopt);
     const ProjectLoad r = loadProject(path);
@@ -87,7 +97,8 @@ TEST(ProjectFile, TexturePathsAreRelativeToTheProjectFile)
 {
     QTemporaryDir dir;
     QDir(dir.path()).mkpath("a/b");
-    const QString doc = QStringLiteral(R"({"format": "strata-project", "version": 1, "density": {"preset": "sphere"},
+    const QString doc =
+        QStringLiteral(R"({"format": "strata-project", "version": 1, "density": {"preset": "sphere"},
         "textureSets": [{"name": "rock", "albedo": "../tex/rock.png"}]})");
     writeAll(dir.filePath("a/b/p.json"), doc.toUtf8());
     const ProjectLoad r = loadProject(dir.filePath("a/b/p.json"));
@@ -113,7 +124,8 @@ TEST(ProjectFile, UnknownKeysSurviveASaveAndAreReported)
     const QJsonObject saved = projectToJson(*r.project, QStringLiteral("/projects"));
     EXPECT_EQ(saved.value("plugin").toObject().value("colour").toString(), "teal");
     EXPECT_EQ(saved.value("density").toObject().value("futureKnob").toInt(), 3);
-    EXPECT_TRUE(saved.value("density").toObject().value("pillars").toArray().at(0).toObject().value("glow").toBool());
+    EXPECT_TRUE(
+        saved.value("density").toObject().value("pillars").toArray().at(0).toObject().value("glow").toBool());
 }
 
 TEST(ProjectFile, NewerVersionsAreRefusedWithTheVersionNamed)
@@ -133,43 +145,79 @@ struct BadCase {
 TEST(ProjectFile, BadFieldsAreReportedByJsonPath)
 {
     const BadCase cases[] = {
-        {"string for a number", [](QJsonObject& r) { r = withDensity(r, "pillars", QJsonArray{QJsonObject{}, QJsonObject{}, QJsonObject{{"x", "abc"}}}); },
+        {"string for a number",
+         [](QJsonObject& r) {
+             r = withDensity(r, "pillars",
+                             QJsonArray{QJsonObject{}, QJsonObject{}, QJsonObject{{"x", "abc"}}});
+         },
          "density.pillars[2].x: expected a number, got \"abc\""},
         {"out of range", [](QJsonObject& r) { r = withDensity(r, "edgeExponent", 99); },
          "density.edgeExponent: expected a number in [0.1, 16], got 99"},
-        {"not an integer", [](QJsonObject& r) { r.insert("grid", QJsonObject{{"voxelsPerBlock", 4.5}}); },
+        {"not an integer",
+         [](QJsonObject& r) {
+             r.insert("grid", QJsonObject{{"voxelsPerBlock", 4.5}});
+         },
          "grid.voxelsPerBlock: expected an integer, got 4.5"},
         {"unknown enum", [](QJsonObject& r) { r = withDensity(r, "preset", "cube"); },
          "density.preset: expected one of sphere, torus, cascades, terrain, got \"cube\""},
-        {"short vector", [](QJsonObject& r) { r.insert("camera", QJsonObject{{"target", QJsonArray{1, 2}}}); },
+        {"short vector",
+         [](QJsonObject& r) {
+             r.insert("camera", QJsonObject{{"target", QJsonArray{1, 2}}});
+         },
          "camera.target: expected an array of 3 numbers, got an array"},
-        {"bad vector element", [](QJsonObject& r) { r.insert("camera", QJsonObject{{"target", QJsonArray{1, "x", 3}}}); },
+        {"bad vector element",
+         [](QJsonObject& r) {
+             r.insert("camera", QJsonObject{{"target", QJsonArray{1, "x", 3}}});
+         },
          "camera.target[1]: expected a number, got \"x\""},
         {"bool", [](QJsonObject& r) { r = withDensity(r, "floorEnabled", "yes"); },
          "density.floorEnabled: expected true or false, got \"yes\""},
-        {"section not an object", [](QJsonObject& r) { r.insert("grid", 3); }, "grid: expected an object, got 3"},
+        {"section not an object", [](QJsonObject& r) { r.insert("grid", 3); },
+         "grid: expected an object, got 3"},
         {"list not an array", [](QJsonObject& r) { r = withDensity(r, "octaves", QJsonObject{}); },
          "density.octaves: expected an array, got an object"},
-        {"too many pillars", [](QJsonObject& r) { QJsonArray a; for (int i = 0; i < 40; ++i) a.append(QJsonObject{}); r = withDensity(r, "pillars", a); },
+        {"too many pillars",
+         [](QJsonObject& r) {
+             QJsonArray a;
+             for (int i = 0; i < 40; ++i) a.append(QJsonObject{});
+             r = withDensity(r, "pillars", a);
+         },
          "density.pillars: at most 32 entries are supported, got 40"},
-        {"missing preset", [](QJsonObject& r) { r.insert("density", QJsonObject{}); }, "density.preset: missing"},
+        {"missing preset", [](QJsonObject& r) { r.insert("density", QJsonObject{}); },
+         "density.preset: missing"},
         {"missing density", [](QJsonObject& r) { r.remove("density"); }, "density: missing"},
         {"missing format", [](QJsonObject& r) { r.remove("format"); }, "format: missing"},
-        {"wrong format", [](QJsonObject& r) { r.insert("format", "blender"); }, "format: expected \"strata-project\", got \"blender\""},
+        {"wrong format", [](QJsonObject& r) { r.insert("format", "blender"); },
+         "format: expected \"strata-project\", got \"blender\""},
         {"missing version", [](QJsonObject& r) { r.remove("version"); }, "version: missing"},
-        {"bounds inverted", [](QJsonObject& r) { r.insert("grid", QJsonObject{{"boundsMin", QJsonArray{0, 0, 0}}, {"boundsMax", QJsonArray{1, -1, 1}}}); },
+        {"bounds inverted",
+         [](QJsonObject& r) {
+             r.insert("grid",
+                      QJsonObject{{"boundsMin", QJsonArray{0, 0, 0}}, {"boundsMax", QJsonArray{1, -1, 1}}});
+         },
          "grid.boundsMax[1]: must be greater than grid.boundsMin[1]"},
-        {"layers", [](QJsonObject& r) { r.insert("material", QJsonObject{{"minLayers", 40}, {"maxLayers", 10}}); },
+        {"layers",
+         [](QJsonObject& r) {
+             r.insert("material", QJsonObject{{"minLayers", 40}, {"maxLayers", 10}});
+         },
          "material.minLayers: must not exceed material.maxLayers (40 > 10)"},
-        {"absurd grid", [](QJsonObject& r) { r.insert("grid", QJsonObject{{"blocksX", 64}, {"blocksY", 64}, {"blocksZ", 64}, {"voxelsPerBlock", 64}}); },
+        {"absurd grid",
+         [](QJsonObject& r) {
+             r.insert("grid",
+                      QJsonObject{{"blocksX", 64}, {"blocksY", 64}, {"blocksZ", 64}, {"voxelsPerBlock", 64}});
+         },
          "would need 256.4 GiB for the density grid and the mesher; the budget is 4 GiB"},
-        {"duplicate texture sets", [](QJsonObject& r) { r.insert("textureSets", QJsonArray{QJsonObject{{"name", "a"}}, QJsonObject{{"name", "a"}}}); },
+        {"duplicate texture sets",
+         [](QJsonObject& r) {
+             r.insert("textureSets", QJsonArray{QJsonObject{{"name", "a"}}, QJsonObject{{"name", "a"}}});
+         },
          "textureSets[1].name: \"a\" is used twice"},
     };
     for (const BadCase& c : cases) {
         const ProjectLoad r = loadWith(c.edit);
         EXPECT_FALSE(r.ok()) << c.name;
-        EXPECT_TRUE(errorsOf(r).contains(QLatin1String(c.expected))) << c.name << ": got\n" << errorsOf(r).toStdString();
+        EXPECT_TRUE(errorsOf(r).contains(QLatin1String(c.expected))) << c.name << ": got\n"
+                                                                     << errorsOf(r).toStdString();
     }
 }
 
@@ -186,15 +234,19 @@ TEST(ProjectFile, EveryProblemIsReportedAtOnce)
 TEST(ProjectFile, BrokenFilesGiveClearMessages)
 {
     QTemporaryDir dir;
-    const QByteArray good = readAll(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json"));
+    const QByteArray good =
+        readAll(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json"));
     writeAll(dir.filePath("truncated.json"), good.left(good.size() / 2));
     EXPECT_TRUE(errorsOf(loadProject(dir.filePath("truncated.json"))).contains("not valid JSON at line"));
     EXPECT_TRUE(errorsOf(loadProject(dir.filePath("truncated.json"))).contains("truncated"));
     writeAll(dir.filePath("garbage.json"), QByteArray("\x89PNG\r\n\x1a\n garbage", 16));
     EXPECT_TRUE(errorsOf(loadProject(dir.filePath("garbage.json"))).contains("not valid JSON at line 1"));
     writeAll(dir.filePath("array.json"), "[1, 2]");
-    EXPECT_TRUE(errorsOf(loadProject(dir.filePath("array.json"))).contains("expected a JSON object at the top level"));
-    writeAll(dir.filePath("inf.json"), R"({"format": "strata-project", "version": 1, "density": {"preset": "cascades", "shelf": 1e999}})");
+    EXPECT_TRUE(errorsOf(loadProject(dir.filePath("array.json")))
+                    .contains("expected a JSON object at the top level"));
+    writeAll(
+        dir.filePath("inf.json"),
+        R"({"format": "strata-project", "version": 1, "density": {"preset": "cascades", "shelf": 1e999}})");
     EXPECT_FALSE(loadProject(dir.filePath("inf.json")).ok()) << "1e999 is not a finite number";
     EXPECT_TRUE(errorsOf(loadProject(dir.filePath("missing.json"))).contains("cannot open"));
     writeAll(dir.filePath("empty.json"), "");
@@ -232,8 +284,9 @@ TEST(ProjectFile, SavingKeepsABackupAndFailedSavesChangeNothing)
 TEST(ProjectFile, OverridesAreTypedAndValidatedLikeTheFile)
 {
     const QString path = QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json");
-    ProjectLoad r = loadProject(path, {"density.shelf=3", "density.pillars[1].x=0.25", "density.floorEnabled=true",
-                                       "grid.boundsMin=-2,-4,-2", "density.preset=torus"});
+    ProjectLoad r =
+        loadProject(path, {"density.shelf=3", "density.pillars[1].x=0.25", "density.floorEnabled=true",
+                           "grid.boundsMin=-2,-4,-2", "density.preset=torus"});
     ASSERT_TRUE(r.ok()) << errorsOf(r).toStdString();
     EXPECT_EQ(r.project->density.shelf, 3.0f);
     EXPECT_EQ(r.project->density.pillars[1].x, 0.25f);
@@ -241,15 +294,18 @@ TEST(ProjectFile, OverridesAreTypedAndValidatedLikeTheFile)
     EXPECT_EQ(r.project->grid.boundsMin, glm::vec3(-2, -4, -2));
     EXPECT_EQ(r.project->density.preset, DensityPreset::Torus);
 
-    EXPECT_TRUE(errorsOf(loadProject(path, {"density.shelf=abc"})).contains("density.shelf: expected a number, got \"abc\""));
-    EXPECT_TRUE(errorsOf(loadProject(path, {"density.shelff=1"})).contains("--set density.shelff: unknown parameter"));
+    EXPECT_TRUE(errorsOf(loadProject(path, {"density.shelf=abc"}))
+                    .contains("density.shelf: expected a number, got \"abc\""));
+    EXPECT_TRUE(errorsOf(loadProject(path, {"density.shelff=1"}))
+                    .contains("--set density.shelff: unknown parameter"));
     EXPECT_TRUE(errorsOf(loadProject(path, {"density.shelf"})).contains("expected key=value"));
     EXPECT_TRUE(errorsOf(loadProject(path, {"density.pillars[9].x=1"})).contains("no such element"));
     EXPECT_TRUE(errorsOf(loadProject(path, {"density.pillars[0].y=1"})).contains("has no field 'y'"));
     EXPECT_TRUE(errorsOf(loadProject(path, {"density.shelf=nan"})).contains("density.shelf"));
     // A list the file leaves out is the default list, so indexing it keeps the other defaults.
     QTemporaryDir dir;
-    writeAll(dir.filePath("p.json"), R"({"format": "strata-project", "version": 1, "density": {"preset": "cascades"}})");
+    writeAll(dir.filePath("p.json"),
+             R"({"format": "strata-project", "version": 1, "density": {"preset": "cascades"}})");
     r = loadProject(dir.filePath("p.json"), {"density.pillars[3].strength=2"});
     ASSERT_TRUE(r.ok()) << errorsOf(r).toStdString();
     EXPECT_EQ(r.project->density.pillars.size(), 4u);

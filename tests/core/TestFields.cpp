@@ -6,7 +6,8 @@
 
 namespace strata::test {
 
-ScalarField sampleField(glm::ivec3 points, glm::vec3 lo, glm::vec3 hi, const std::function<float(glm::vec3)>& f)
+ScalarField sampleField(glm::ivec3 points, glm::vec3 lo, glm::vec3 hi,
+                        const std::function<float(glm::vec3)>& f)
 {
     ScalarField s;
     s.resize(GridGeometry::spanning(points, lo, hi));

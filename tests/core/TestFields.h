@@ -8,11 +8,12 @@
 
 namespace strata::test {
 
-ScalarField sampleField(glm::ivec3 points, glm::vec3 lo, glm::vec3 hi, const std::function<float(glm::vec3)>& f);
+ScalarField sampleField(glm::ivec3 points, glm::vec3 lo, glm::vec3 hi,
+                        const std::function<float(glm::vec3)>& f);
 
 struct Topology {
-    size_t boundaryEdges = 0;    // edges in one triangle only
-    size_t nonManifoldEdges = 0; // edges in three or more
+    size_t boundaryEdges = 0;     // edges in one triangle only
+    size_t nonManifoldEdges = 0;  // edges in three or more
     size_t inconsistentEdges = 0; // edges used twice in the same direction (flipped winding)
     long long eulerCharacteristic = 0;
     size_t degenerateTriangles = 0; // a repeated index

@@ -38,7 +38,8 @@ private Q_SLOTS:
         const QColor corner = frame.pixelColor(4, 4);
         // The sphere fills the centre; the corner is the sky gradient.
         QVERIFY2(qAbs(centre.red() - corner.red()) + qAbs(centre.green() - corner.green()) +
-                         qAbs(centre.blue() - corner.blue()) > 60,
+                         qAbs(centre.blue() - corner.blue()) >
+                     60,
                  "the terrain is drawn over the background");
     }
 
@@ -55,8 +56,9 @@ private Q_SLOTS:
 
         const QPoint c = v->rect().center();
         QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, c);
-        QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(60, 20)), v->mapToGlobal(QPointF(c + QPoint(60, 20))),
-                         Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(60, 20)),
+                         v->mapToGlobal(QPointF(c + QPoint(60, 20))), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
         QApplication::sendEvent(v, &move);
         QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, c + QPoint(60, 20));
         QVERIFY(v->camera().yaw != before.yaw);
@@ -64,16 +66,17 @@ private Q_SLOTS:
         QCOMPARE(w.project().camera.yaw, v->camera().yaw); // the project follows the viewport
 
         const strata::CameraSettings orbited = v->camera();
-        QMouseEvent pan(QEvent::MouseMove, QPointF(c + QPoint(100, 20)), v->mapToGlobal(QPointF(c + QPoint(100, 20))),
-                        Qt::NoButton, Qt::LeftButton, Qt::ShiftModifier);
+        QMouseEvent pan(QEvent::MouseMove, QPointF(c + QPoint(100, 20)),
+                        v->mapToGlobal(QPointF(c + QPoint(100, 20))), Qt::NoButton, Qt::LeftButton,
+                        Qt::ShiftModifier);
         QTest::mousePress(v, Qt::LeftButton, Qt::ShiftModifier, c + QPoint(60, 20));
         QApplication::sendEvent(v, &pan);
         QVERIFY(v->camera().target != orbited.target);
         QCOMPARE(v->camera().yaw, orbited.yaw);
 
         const float d = v->camera().distance;
-        QWheelEvent wheel(QPointF(c), v->mapToGlobal(QPointF(c)), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
-                          Qt::NoScrollPhase, false);
+        QWheelEvent wheel(QPointF(c), v->mapToGlobal(QPointF(c)), QPoint(), QPoint(0, 120), Qt::NoButton,
+                          Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(v, &wheel);
         QVERIFY(v->camera().distance < d);
 
