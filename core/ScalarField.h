@@ -43,4 +43,15 @@ struct ScalarField {
     }
 };
 
+// Samples f(world position) at every point of the grid: analytic fields for tests and benchmarks.
+template <class F> ScalarField sampleFunction(const GridGeometry& g, F&& f)
+{
+    ScalarField s;
+    s.resize(g);
+    for (int k = 0; k < g.points.z; ++k)
+        for (int j = 0; j < g.points.y; ++j)
+            for (int i = 0; i < g.points.x; ++i) s.values[s.index(i, j, k)] = f(g.position(i, j, k));
+    return s;
+}
+
 } // namespace strata

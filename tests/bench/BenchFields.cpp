@@ -13,12 +13,7 @@ namespace {
 
 template <class F> ScalarField sample(glm::ivec3 n, glm::vec3 lo, glm::vec3 hi, F f)
 {
-    ScalarField s;
-    s.resize(GridGeometry::spanning(n, lo, hi));
-    for (int k = 0; k < n.z; ++k)
-        for (int j = 0; j < n.y; ++j)
-            for (int i = 0; i < n.x; ++i) s.values[s.index(i, j, k)] = f(s.geometry.position(i, j, k));
-    return s;
+    return sampleFunction(GridGeometry::spanning(n, lo, hi), f);
 }
 
 ScalarField build(const std::string& name)

@@ -6,15 +6,9 @@
 
 namespace strata::test {
 
-ScalarField sampleField(glm::ivec3 points, glm::vec3 lo, glm::vec3 hi,
-                        const std::function<float(glm::vec3)>& f)
+ScalarField sampleField(glm::ivec3 points, glm::vec3 lo, glm::vec3 hi, const std::function<float(glm::vec3)>& f)
 {
-    ScalarField s;
-    s.resize(GridGeometry::spanning(points, lo, hi));
-    for (int k = 0; k < points.z; ++k)
-        for (int j = 0; j < points.y; ++j)
-            for (int i = 0; i < points.x; ++i) s.values[s.index(i, j, k)] = f(s.geometry.position(i, j, k));
-    return s;
+    return sampleFunction(GridGeometry::spanning(points, lo, hi), f);
 }
 
 Topology topology(const Mesh& m)
