@@ -15,6 +15,24 @@ constexpr int kShortSamples = 8;
 constexpr int kLongSamples = 4;
 // Rays start half a voxel off the surface so a vertex does not occlude itself.
 constexpr float kStartOffsetVoxels = 0.5f;
+// Long-range samples read the field at every 4th sample per axis: 64 times smaller, so it stays in cache
+// where full-resolution samples a world unit away are cache misses; detail under 4 voxels matters
+// little to occlusion from that far.
+constexpr int kLongRangeStride = 4;
+
+ScalarField subsample(const ScalarField& f, int stride)
+{
+    GridGeometry g = f.geometry;
+    g.points = (g.points - 1) / stride + 1;
+    g.spacing *= float(stride);
+    ScalarField c;
+    c.resize(g);
+    for (int k = 0; k < g.points.z; ++k)
+        for (int j = 0; j < g.points.y; ++j)
+            for (int i = 0; i < g.points.x; ++i)
+                c.values[c.index(i, j, k)] = f.at(i * stride, j * stride, k * stride);
+    return c;
+}
 } // namespace
 
 std::vector<glm::vec3> aoDirections(int n)
@@ -42,6 +60,7 @@ void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& dens
     const float start = kStartOffsetVoxels * voxel;
     const float shortReach = std::max(s.shortRange * voxel, start);
     const float longReach = std::max(s.longRange, shortReach);
+    const ScalarField coarse = subsample(field, kLongRangeStride);
     constexpr size_t kChunk = 1024;
     const size_t chunks = (mesh.vertexCount() + kChunk - 1) / kChunk;
     parallelFor(chunks, threads, [&](size_t c) {
@@ -63,7 +82,7 @@ void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& dens
                 for (int i = 0; i < kLongSamples && !blocked; ++i) {
                     const float t =
                         shortReach + (longReach - shortReach) * float(i + 1) / float(kLongSamples);
-                    blocked = sampleField(field, local, p + d * t) > 0.0f;
+                    blocked = sampleField(coarse, local, p + d * t) > 0.0f;
                 }
                 open += blocked ? 0 : 1;
             }

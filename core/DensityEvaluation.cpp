@@ -4,6 +4,8 @@
 
 #include <glm/common.hpp>
 
+#include <algorithm>
+
 namespace strata {
 
 void evaluateDensity(const DensityKernel& density, const GridGeometry& geometry, ScalarField& out,
@@ -21,14 +23,16 @@ void evaluateDensity(const DensityKernel& density, const GridGeometry& geometry,
 float sampleField(const ScalarField& field, const DensityKernel& density, glm::vec3 p)
 {
     const GridGeometry& g = field.geometry;
-    const glm::vec3 u = (p - g.origin) / g.spacing;
+    const glm::vec3 u = (p - g.origin) * (1.0f / g.spacing);
     const glm::vec3 top = glm::vec3(g.points - 1);
     if (!(u.x >= 0.0f && u.y >= 0.0f && u.z >= 0.0f && u.x <= top.x && u.y <= top.y && u.z <= top.z))
         return density(p);
-    const glm::ivec3 i0 = glm::min(glm::ivec3(u), g.points - 2);
-    const glm::vec3 t = u - glm::vec3(i0);
+    // u >= 0, so truncation is floor; the top sample interpolates within the last cell.
+    const int i = std::min(int(u.x), g.points.x - 2), j = std::min(int(u.y), g.points.y - 2),
+              k = std::min(int(u.z), g.points.z - 2);
+    const glm::vec3 t = u - glm::vec3(float(i), float(j), float(k));
     const size_t sx = 1, sy = size_t(g.points.x), sz = sy * size_t(g.points.y);
-    const float* v = field.values.data() + field.index(i0.x, i0.y, i0.z);
+    const float* v = field.values.data() + field.index(i, j, k);
     const float c00 = glm::mix(v[0], v[sx], t.x), c10 = glm::mix(v[sy], v[sy + sx], t.x);
     const float c01 = glm::mix(v[sz], v[sz + sx], t.x), c11 = glm::mix(v[sz + sy], v[sz + sy + sx], t.x);
     return glm::mix(glm::mix(c00, c10, t.y), glm::mix(c01, c11, t.y), t.z);
