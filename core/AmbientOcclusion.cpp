@@ -50,7 +50,7 @@ std::vector<glm::vec3> aoDirections(int n)
 }
 
 void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& density, const AoSettings& s,
-                             Mesh& mesh, int threads)
+                             Mesh& mesh, int threads, const CancelFlag* cancel)
 {
     mesh.ao.assign(mesh.vertexCount(), 1.0f);
     if (s.strength <= 0.0f || s.rays <= 0 || mesh.vertexCount() == 0) return;
@@ -89,7 +89,7 @@ void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& dens
             const float openness = counted > 0 ? float(open) / float(counted) : 1.0f;
             mesh.ao[v] = 1.0f - s.strength * (1.0f - openness);
         }
-    });
+    }, cancel);
 }
 
 } // namespace strata

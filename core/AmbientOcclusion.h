@@ -12,6 +12,7 @@
 
 #include "DensityKernel.h"
 #include "Mesh.h"
+#include "ParallelFor.h"
 #include "ProjectSettings.h"
 #include "ScalarField.h"
 
@@ -22,8 +23,10 @@ namespace strata {
 // n directions on the unit sphere by the Fibonacci lattice (well spread for any n, deterministic).
 std::vector<glm::vec3> aoDirections(int n);
 
-// Fills mesh.ao (one value per vertex, 1 = open) from the field the mesh was made from.
+// Fills mesh.ao (one value per vertex, 1 = open) from the field the mesh was made from. A cancelled run
+// leaves some values at 1.
 void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& density,
-                             const AoSettings& settings, Mesh& mesh, int threads = 0);
+                             const AoSettings& settings, Mesh& mesh, int threads = 0,
+                             const CancelFlag* cancel = nullptr);
 
 } // namespace strata

@@ -13,26 +13,40 @@ double msSince(std::chrono::steady_clock::time_point t0)
 }
 } // namespace
 
+bool TerrainBuilder::buildMesh(const Project& project, Mesh& out, TerrainBuildStats& stats, int threads,
+                               const CancelFlag* cancel)
+{
+    density_.emplace(project.density);
+    const GridGeometry geometry = GridGeometry::fromSettings(project.grid);
+    stats.voxels = size_t(geometry.cells().x) * size_t(geometry.cells().y) * size_t(geometry.cells().z);
+
+    auto t0 = std::chrono::steady_clock::now();
+    evaluateDensity(*density_, geometry, field_, threads, cancel);
+    stats.densityMs = msSince(t0);
+    if (cancelled(cancel)) return false;
+
+    t0 = std::chrono::steady_clock::now();
+    const MeshStats ms = mesher_.meshInto(field_, {threads, project.grid.voxelsPerBlock, cancel}, out);
+    stats.meshMs = msSince(t0);
+    stats.blocks = ms.blocks;
+    return !cancelled(cancel);
+}
+
+bool TerrainBuilder::buildOcclusion(const Project& project, Mesh& mesh, TerrainBuildStats& stats, int threads,
+                                    const CancelFlag* cancel)
+{
+    if (!density_) return false;
+    const auto t0 = std::chrono::steady_clock::now();
+    computeAmbientOcclusion(field_, *density_, project.ao, mesh, threads, cancel);
+    stats.aoMs = msSince(t0);
+    return !cancelled(cancel);
+}
+
 TerrainBuildStats TerrainBuilder::build(const Project& project, Mesh& out, int threads)
 {
     TerrainBuildStats stats;
-    const DensityKernel density(project.density);
-    const GridGeometry geometry = GridGeometry::fromSettings(project.grid);
-
-    auto t0 = std::chrono::steady_clock::now();
-    evaluateDensity(density, geometry, field_, threads);
-    stats.densityMs = msSince(t0);
-
-    t0 = std::chrono::steady_clock::now();
-    const MeshStats ms = mesher_.meshInto(field_, {threads, project.grid.voxelsPerBlock}, out);
-    stats.meshMs = msSince(t0);
-
-    t0 = std::chrono::steady_clock::now();
-    computeAmbientOcclusion(field_, density, project.ao, out, threads);
-    stats.aoMs = msSince(t0);
-
-    stats.voxels = size_t(geometry.cells().x) * size_t(geometry.cells().y) * size_t(geometry.cells().z);
-    stats.blocks = ms.blocks;
+    buildMesh(project, out, stats, threads);
+    buildOcclusion(project, out, stats, threads);
     return stats;
 }
 

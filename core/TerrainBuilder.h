@@ -1,12 +1,16 @@
 #pragma once
 // From a project to its terrain mesh on the CPU: density on the grid, marching cubes, ambient occlusion.
-// Keeps its buffers between builds (the GUI rebuilds on every edit).
+// Keeps its buffers between builds (the GUI rebuilds on every edit). The two stages are separate so a
+// caller can show the mesh before its occlusion is ready, and both can be cancelled.
 
 #include "DensityKernel.h"
 #include "MarchingCubesMesher.h"
 #include "Mesh.h"
+#include "ParallelFor.h"
 #include "Project.h"
 #include "ScalarField.h"
+
+#include <optional>
 
 namespace strata {
 
@@ -21,12 +25,21 @@ struct TerrainBuildStats {
 
 class TerrainBuilder {
 public:
+    // Density and marching cubes (out.ao left empty); false when cancelled, out then unspecified.
+    bool buildMesh(const Project& project, Mesh& out, TerrainBuildStats& stats, int threads = 0,
+                   const CancelFlag* cancel = nullptr);
+    // Ambient occlusion of the mesh the last buildMesh made, from the same field; false when cancelled.
+    bool buildOcclusion(const Project& project, Mesh& mesh, TerrainBuildStats& stats, int threads = 0,
+                        const CancelFlag* cancel = nullptr);
+    // Both stages.
     TerrainBuildStats build(const Project& project, Mesh& out, int threads = 0);
+
     const ScalarField& field() const { return field_; }
 
 private:
     ScalarField field_;
     MarchingCubesMesher mesher_;
+    std::optional<DensityKernel> density_;
 };
 
 } // namespace strata

@@ -9,6 +9,7 @@ add_executable(strata_core_tests
   core/NoiseVolumesTest.cpp
   core/ParamTableTest.cpp
   core/ProjectFileTest.cpp
+  core/TerrainBuilderTest.cpp
   core/TestFields.cpp
 )
 target_include_directories(strata_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -41,6 +41,11 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addPermanentWidget(mesherLabel_);
 
     connect(rebuilder_, &TerrainRebuilder::started, this, [this] { busy_->setVisible(true); });
+    connect(rebuilder_, &TerrainRebuilder::meshReady, this,
+            [this](std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats) {
+                meshLabel_->setText(tr("%1  |  computing ambient occlusion...").arg(statistics(*mesh, stats)));
+                viewport_->setMesh(std::move(mesh));
+            });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
     connect(viewport_, &TerrainViewport::glFailed, this, &MainWindow::showGlFailure);
     connect(viewport_, &TerrainViewport::cameraChanged, this,
@@ -127,19 +132,23 @@ bool MainWindow::openProject(const QString& path)
     return true;
 }
 
+QString MainWindow::statistics(const Mesh& mesh, const TerrainBuildStats& stats) const
+{
+    const QLocale locale;
+    QString text = tr("%1 triangles  |  %2 vertices  |  %3 voxels in %4 blocks  |  density %5 ms, mesh %6 ms")
+                       .arg(locale.toString(qulonglong(mesh.triangleCount())),
+                            locale.toString(qulonglong(mesh.vertexCount())),
+                            locale.toString(qulonglong(stats.voxels)), QString::number(stats.blocks))
+                       .arg(stats.densityMs, 0, 'f', 0)
+                       .arg(stats.meshMs, 0, 'f', 0);
+    if (!mesh.ao.empty()) text += tr(", AO %1 ms").arg(stats.aoMs, 0, 'f', 0);
+    return text;
+}
+
 void MainWindow::onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats)
 {
     busy_->setVisible(rebuilder_->busy());
-    const QLocale locale;
-    meshLabel_->setText(tr("%1 triangles  |  %2 vertices  |  %3 voxels in %4 blocks  |  built in %5 ms "
-                           "(density %6, mesh %7, AO %8)")
-                            .arg(locale.toString(qulonglong(mesh->triangleCount())),
-                                 locale.toString(qulonglong(mesh->vertexCount())),
-                                 locale.toString(qulonglong(stats.voxels)), QString::number(stats.blocks))
-                            .arg(stats.totalMs(), 0, 'f', 0)
-                            .arg(stats.densityMs, 0, 'f', 0)
-                            .arg(stats.meshMs, 0, 'f', 0)
-                            .arg(stats.aoMs, 0, 'f', 0));
+    meshLabel_->setText(statistics(*mesh, stats));
     viewport_->setMesh(std::move(mesh));
 }
 

@@ -39,6 +39,7 @@ public:
 private:
     void createMenus();
     void onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats);
+    QString statistics(const Mesh& mesh, const TerrainBuildStats& stats) const;
     void showGlFailure(const QString& message);
 
     Project project_;

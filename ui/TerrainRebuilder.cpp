@@ -19,6 +19,7 @@ TerrainRebuilder::~TerrainRebuilder()
         quit_ = true;
         pending_.reset();
     }
+    cancel_ = true;
     wake_.notify_all();
     worker_.join();
 }
@@ -28,6 +29,7 @@ void TerrainRebuilder::request(const Project& project)
     {
         std::lock_guard lock(mutex_);
         pending_ = project;
+        if (building_) cancel_ = true; // the running build is stale now
     }
     wake_.notify_one();
 }
@@ -36,6 +38,20 @@ bool TerrainRebuilder::busy() const
 {
     std::lock_guard lock(mutex_);
     return building_ || pending_.has_value();
+}
+
+void TerrainRebuilder::post(bool complete, std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats)
+{
+    // Queued to the GUI thread; dropped by Qt if this object is gone by then.
+    QMetaObject::invokeMethod(
+        this,
+        [this, complete, mesh, stats] {
+            if (complete)
+                Q_EMIT finished(mesh, stats);
+            else
+                Q_EMIT meshReady(mesh, stats);
+        },
+        Qt::QueuedConnection);
 }
 
 void TerrainRebuilder::run()
@@ -50,19 +66,22 @@ void TerrainRebuilder::run()
             project = std::move(*pending_);
             pending_.reset();
             building_ = true;
+            cancel_ = false;
         }
-        QMetaObject::invokeMethod(
-            this, [this] { Q_EMIT started(); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(this, [this] { Q_EMIT started(); }, Qt::QueuedConnection);
+        TerrainBuildStats stats;
         auto mesh = std::make_shared<Mesh>();
-        const TerrainBuildStats stats = builder.build(project, *mesh);
+        bool whole = builder.buildMesh(project, *mesh, stats, 0, &cancel_);
+        if (whole) {
+            post(false, std::make_shared<const Mesh>(*mesh), stats); // a copy: AO is written next
+            whole = builder.buildOcclusion(project, *mesh, stats, 0, &cancel_);
+        }
         {
             std::lock_guard lock(mutex_);
             building_ = false;
             if (quit_) return;
         }
-        std::shared_ptr<const Mesh> result = std::move(mesh);
-        QMetaObject::invokeMethod(
-            this, [this, result, stats] { Q_EMIT finished(result, stats); }, Qt::QueuedConnection);
+        if (whole) post(true, std::move(mesh), stats);
     }
 }
 

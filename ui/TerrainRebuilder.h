@@ -1,7 +1,8 @@
 #pragma once
-// Meshes projects off the GUI thread. Requests coalesce: while one build runs, only the newest request
-// waits, so dragging a slider never queues stale work, and the viewport keeps the old mesh until the
-// new one is whole.
+// Meshes projects off the GUI thread. Requests coalesce: a new request cancels the build in progress and
+// replaces any waiting one, so dragging a slider never queues stale work. Each build reports twice: the
+// mesh as soon as it is polygonised, then again with its ambient occlusion. The viewport keeps the old
+// mesh until a new one is whole.
 
 #include "Mesh.h"
 #include "Project.h"
@@ -9,6 +10,7 @@
 
 #include <QObject>
 
+#include <atomic>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -27,18 +29,21 @@ public:
     bool busy() const;
 
 Q_SIGNALS:
+    // All delivered on the GUI thread.
     void started();
-    // Delivered on the GUI thread.
+    void meshReady(std::shared_ptr<const strata::Mesh> mesh, strata::TerrainBuildStats stats);
     void finished(std::shared_ptr<const strata::Mesh> mesh, strata::TerrainBuildStats stats);
 
 private:
     void run();
+    void post(bool complete, std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats);
 
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::optional<Project> pending_;
     bool building_ = false;
     bool quit_ = false;
+    CancelFlag cancel_{false};
     std::thread worker_;
 };
 

@@ -3,6 +3,7 @@
 
 #include "MainWindow.h"
 #include "StudioApp.h"
+#include "TerrainBuilder.h"
 #include "TerrainViewport.h"
 
 #include <QElapsedTimer>
@@ -29,7 +30,9 @@ private Q_SLOTS:
         QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json")));
         // Meshing runs off the GUI thread: openProject returns at once and the window keeps painting.
         QVERIFY2(opening.elapsed() < 1000, "openProject must not block on meshing");
+        // First the mesh, then the same mesh with its ambient occlusion.
         QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("triangles")), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 30000);
         QVERIFY(w.windowTitle().contains(QLatin1String("sphere.strata.json")));
 
         QTRY_VERIFY(w.viewport()->glError().isEmpty());
@@ -97,6 +100,23 @@ private Q_SLOTS:
         QVERIFY(!w.openProject(QStringLiteral("/nonexistent/broken.json")));
         QVERIFY(w.projectPath().endsWith(QLatin1String("torus.strata.json")));
         QVERIFY(w.statusBar()->currentMessage().contains(QLatin1String("cannot open")));
+    }
+
+    void aNewRequestSupersedesTheBuildInProgress()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        // Open the big default, then at once the small sphere: the cascades build is cancelled and the
+        // window ends on the sphere's mesh, with its ambient occlusion.
+        QVERIFY(w.openProject(QString::fromLatin1(strata::ui::kBundledDefaultProject)));
+        QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json")));
+        strata::TerrainBuilder builder;
+        strata::Mesh expected;
+        builder.build(w.project(), expected);
+        const QString triangles = QLocale().toString(qulonglong(expected.triangleCount()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 30000);
+        QVERIFY2(w.meshStatus().startsWith(triangles), qPrintable(w.meshStatus()));
     }
 
     void opensTheBundledDefaultFromResources()
