@@ -59,7 +59,9 @@ float strata_cascades(vec3 q)
     }
     float r = length(h) + e;
     f -= u_density.channel * (1.0f / r - 3.0f);
-    f -= u_density.edge * pow(r, u_density.edgeExponent);
+    // The default exponent 3 as two multiplies: pow() is the costliest call of the function on the CPU.
+    float edgeTerm = u_density.edgeExponent == 3.0f ? r * r * r : pow(r, u_density.edgeExponent);
+    f -= u_density.edge * edgeTerm;
     float turn = v * u_density.helixTwist;
     f += dot(vec2(cos(turn), u_density.helixRatio * sin(turn)), h);
     f += u_density.shelf * cos(v * u_density.shelfFrequency);
