@@ -63,33 +63,36 @@ void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& dens
     const ScalarField coarse = subsample(field, kLongRangeStride);
     constexpr size_t kChunk = 1024;
     const size_t chunks = (mesh.vertexCount() + kChunk - 1) / kChunk;
-    parallelFor(chunks, threads, [&](size_t c) {
-        const DensityKernel local = density;
-        const size_t end = std::min(mesh.vertexCount(), (c + 1) * kChunk);
-        for (size_t v = c * kChunk; v < end; ++v) {
-            const glm::vec3 p = mesh.positions[v];
-            const glm::vec3 n = mesh.normals[v];
-            int open = 0, counted = 0;
-            for (const glm::vec3& d : dirs) {
-                // Rays into the rock are blocked by definition; count only the hemisphere above.
-                if (glm::dot(d, n) <= 0.0f) continue;
-                ++counted;
-                bool blocked = false;
-                for (int i = 0; i < kShortSamples && !blocked; ++i) {
-                    const float t = start + (shortReach - start) * float(i + 1) / float(kShortSamples);
-                    blocked = sampleField(field, local, p + d * t) > 0.0f;
+    parallelFor(
+        chunks, threads,
+        [&](size_t c) {
+            const DensityKernel local = density;
+            const size_t end = std::min(mesh.vertexCount(), (c + 1) * kChunk);
+            for (size_t v = c * kChunk; v < end; ++v) {
+                const glm::vec3 p = mesh.positions[v];
+                const glm::vec3 n = mesh.normals[v];
+                int open = 0, counted = 0;
+                for (const glm::vec3& d : dirs) {
+                    // Rays into the rock are blocked by definition; count only the hemisphere above.
+                    if (glm::dot(d, n) <= 0.0f) continue;
+                    ++counted;
+                    bool blocked = false;
+                    for (int i = 0; i < kShortSamples && !blocked; ++i) {
+                        const float t = start + (shortReach - start) * float(i + 1) / float(kShortSamples);
+                        blocked = sampleField(field, local, p + d * t) > 0.0f;
+                    }
+                    for (int i = 0; i < kLongSamples && !blocked; ++i) {
+                        const float t =
+                            shortReach + (longReach - shortReach) * float(i + 1) / float(kLongSamples);
+                        blocked = sampleField(coarse, local, p + d * t) > 0.0f;
+                    }
+                    open += blocked ? 0 : 1;
                 }
-                for (int i = 0; i < kLongSamples && !blocked; ++i) {
-                    const float t =
-                        shortReach + (longReach - shortReach) * float(i + 1) / float(kLongSamples);
-                    blocked = sampleField(coarse, local, p + d * t) > 0.0f;
-                }
-                open += blocked ? 0 : 1;
+                const float openness = counted > 0 ? float(open) / float(counted) : 1.0f;
+                mesh.ao[v] = 1.0f - s.strength * (1.0f - openness);
             }
-            const float openness = counted > 0 ? float(open) / float(counted) : 1.0f;
-            mesh.ao[v] = 1.0f - s.strength * (1.0f - openness);
-        }
-    }, cancel);
+        },
+        cancel);
 }
 
 } // namespace strata

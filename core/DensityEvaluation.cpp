@@ -12,12 +12,15 @@ void evaluateDensity(const DensityKernel& density, const GridGeometry& geometry,
                      int threads, const CancelFlag* cancel)
 {
     out.resize(geometry);
-    parallelFor(size_t(geometry.points.z), threads, [&](size_t k) {
-        const DensityKernel local = density; // per-thread copy: its uniforms stay in this core's cache
-        float* slice = out.values.data() + out.index(0, 0, int(k));
-        for (int j = 0; j < geometry.points.y; ++j)
-            for (int i = 0; i < geometry.points.x; ++i) *slice++ = local(geometry.position(i, j, int(k)));
-    }, cancel);
+    parallelFor(
+        size_t(geometry.points.z), threads,
+        [&](size_t k) {
+            const DensityKernel local = density; // per-thread copy: its uniforms stay in this core's cache
+            float* slice = out.values.data() + out.index(0, 0, int(k));
+            for (int j = 0; j < geometry.points.y; ++j)
+                for (int i = 0; i < geometry.points.x; ++i) *slice++ = local(geometry.position(i, j, int(k)));
+        },
+        cancel);
 }
 
 float sampleField(const ScalarField& field, const DensityKernel& density, glm::vec3 p)

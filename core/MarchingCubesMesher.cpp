@@ -323,7 +323,8 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
                 blocks[size_t(b)].c1 = glm::min(c0 + bc, f.cells);
             }
 
-    parallelFor(blockCount, options.threads, [&](size_t b) { meshBlock(f, blocks[b]); }, options.cancel);
+    parallelFor(
+        blockCount, options.threads, [&](size_t b) { meshBlock(f, blocks[b]); }, options.cancel);
     if (cancelled(options.cancel)) {
         out.clear();
         return stats;

@@ -20,8 +20,8 @@
 namespace strata {
 
 struct MeshOptions {
-    int threads = 0;     // 0: one per hardware thread
-    int blockCells = 48; // cells per block side (the project's voxelsPerBlock)
+    int threads = 0;                    // 0: one per hardware thread
+    int blockCells = 48;                // cells per block side (the project's voxelsPerBlock)
     const CancelFlag* cancel = nullptr; // when set during meshing, the result is an empty mesh
 };
 

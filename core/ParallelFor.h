@@ -17,7 +17,10 @@ inline int resolveThreadCount(int threads)
 
 using CancelFlag = std::atomic<bool>;
 
-inline bool cancelled(const CancelFlag* cancel) { return cancel && cancel->load(std::memory_order_relaxed); }
+inline bool cancelled(const CancelFlag* cancel)
+{
+    return cancel && cancel->load(std::memory_order_relaxed);
+}
 
 template <class Fn> void parallelFor(size_t count, int threads, Fn&& fn, const CancelFlag* cancel = nullptr)
 {

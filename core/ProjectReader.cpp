@@ -159,14 +159,17 @@ struct Reader {
 };
 
 // Sections of the document that must be objects when present ("density", "grid", ...).
-QSet<QString> sectionNames()
+const QSet<QString>& sectionNames()
 {
-    QSet<QString> s;
-    for (const auto& p : projectParams()) {
-        const QString key = qs(p.key);
-        s.insert(key.left(key.indexOf(QLatin1Char('.'))));
-    }
-    return s;
+    static const QSet<QString> sections = [] {
+        QSet<QString> s;
+        for (const auto& p : projectParams()) {
+            const QString key = qs(p.key);
+            s.insert(key.left(key.indexOf(QLatin1Char('.'))));
+        }
+        return s;
+    }();
+    return sections;
 }
 
 // The document with every key this version understands removed: what must survive a save untouched.

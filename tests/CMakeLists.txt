@@ -23,6 +23,11 @@ if(STRATA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+# render's shader plumbing that needs no GL context.
+add_executable(strata_render_tests render/ShaderSourceTest.cpp)
+target_link_libraries(strata_render_tests PRIVATE strata_render GTest::gtest GTest::gtest_main)
+gtest_discover_tests(strata_render_tests DISCOVERY_TIMEOUT 60)
+
 # The strata binary run as a user runs it (no DISPLAY).
 add_executable(strata_cli_tests cli/CliTest.cpp)
 target_link_libraries(strata_cli_tests PRIVATE Qt6::Core GTest::gtest GTest::gtest_main)

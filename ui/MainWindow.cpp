@@ -43,7 +43,8 @@ MainWindow::MainWindow(QWidget* parent)
     connect(rebuilder_, &TerrainRebuilder::started, this, [this] { busy_->setVisible(true); });
     connect(rebuilder_, &TerrainRebuilder::meshReady, this,
             [this](std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats) {
-                meshLabel_->setText(tr("%1  |  computing ambient occlusion...").arg(statistics(*mesh, stats)));
+                meshLabel_->setText(
+                    tr("%1  |  computing ambient occlusion...").arg(statistics(*mesh, stats)));
                 viewport_->setMesh(std::move(mesh));
             });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);

@@ -68,7 +68,8 @@ void TerrainRebuilder::run()
             building_ = true;
             cancel_ = false;
         }
-        QMetaObject::invokeMethod(this, [this] { Q_EMIT started(); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this] { Q_EMIT started(); }, Qt::QueuedConnection);
         TerrainBuildStats stats;
         auto mesh = std::make_shared<Mesh>();
         bool whole = builder.buildMesh(project, *mesh, stats, 0, &cancel_);

@@ -1,5 +1,5 @@
-#include "ProjectFile.h"
 #include "TerrainBuilder.h"
+#include "ProjectFile.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@ namespace {
 
 Project bundled(const char* name)
 {
-    const ProjectLoad r =
-        loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/%1.strata.json").arg(QLatin1String(name)));
+    const ProjectLoad r = loadProject(
+        QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/%1.strata.json").arg(QLatin1String(name)));
     EXPECT_TRUE(r.ok());
     return *r.project;
 }
@@ -39,7 +39,8 @@ TEST(TerrainBuilder, CancelledBuildsStopEarlyAndSaySo)
     const auto t0 = std::chrono::steady_clock::now();
     EXPECT_FALSE(b.buildMesh(bundled("cascades"), m, stats, 2, &cancel));
     EXPECT_FALSE(b.buildOcclusion(bundled("cascades"), m, stats, 2, &cancel));
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     // A full build takes ~1 s on two cores; a cancelled one does no slice, block or chunk of work.
     EXPECT_LT(ms, 200.0);
     EXPECT_TRUE(m.empty());
