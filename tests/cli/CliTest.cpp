@@ -19,6 +19,7 @@ CommandResult strata(const QStringList& args)
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.remove("DISPLAY");
     env.remove("WAYLAND_DISPLAY");
+    env.remove("QT_QPA_PLATFORM");
     p.setProcessEnvironment(env);
     p.start(QStringLiteral(STRATA_BINARY), args);
     p.waitForFinished(120000);
@@ -77,6 +78,14 @@ TEST(Cli, UsageErrorsExitTwo)
     EXPECT_EQ(strata({"frobnicate", kSphere}).exitCode, 2);
     EXPECT_EQ(strata({"--bogus"}).exitCode, 2);
     EXPECT_EQ(strata({"mesh", kSphere, "-o", "/tmp/x.obj", "--threads", "many"}).exitCode, 2);
+}
+
+TEST(Cli, TheStudioWithoutADisplaySaysSoInsteadOfCrashing)
+{
+    const CommandResult r = strata({kSphere});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("needs a display")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("xvfb-run"));
 }
 
 TEST(Cli, MeshWritesObjAndPlyWithOverrides)
