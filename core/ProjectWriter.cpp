@@ -130,11 +130,18 @@ std::optional<QString> saveProject(const Project& p, const QString& path)
 namespace {
 
 template <class Owner>
-const FieldDef<Owner>* findField(std::span<const FieldDef<Owner>> table, const QString& key)
+std::optional<ParamType> fieldType(std::span<const FieldDef<Owner>> table, const QString& key)
 {
     for (const auto& f : table)
-        if (qs(f.key) == key) return &f;
-    return nullptr;
+        if (qs(f.key) == key) return f.type;
+    return std::nullopt;
+}
+
+std::optional<ParamType> elementFieldType(const ListDef& list, const QString& field)
+{
+    if (&list == &kPillarList) return fieldType(pillarFields(), field);
+    if (&list == &kOctaveList) return fieldType(octaveFields(), field);
+    return fieldType(textureSetFields(), field);
 }
 
 QJsonValue typedValue(ParamType type, const QString& text)
@@ -179,21 +186,11 @@ std::optional<QString> applyOverride(QJsonObject& root, const QString& assignmen
     std::optional<ParamType> type;
     if (const ProjectParam* p = findProjectParam(key.toStdString())) type = p->type;
     // A list element's field: "<list>[i].<field>".
-    const std::pair<const ListDef*, int> lists[] = {
-        {&kPillarList, 0}, {&kOctaveList, 1}, {&kTextureSetList, 2}};
-    for (const auto& [list, which] : lists) {
-        const QString prefix = qs(list->key) + QLatin1Char('[');
-        if (type || !key.startsWith(prefix) || steps->size() < 2) continue;
-        const QString field = steps->last();
-        const ParamType* t = nullptr;
-        if (which == 0) {
-            if (auto f = findField(pillarFields(), field)) t = &f->type;
-        } else if (which == 1) {
-            if (auto f = findField(octaveFields(), field)) t = &f->type;
-        } else if (auto f = findField(textureSetFields(), field))
-            t = &f->type;
-        if (!t) return QStringLiteral("--set %1: %2 has no field '%3'").arg(key, qs(list->key), field);
-        type = *t;
+    for (const ListDef* list : {&kPillarList, &kOctaveList, &kTextureSetList}) {
+        if (type || !key.startsWith(qs(list->key) + QLatin1Char('[')) || steps->size() < 2) continue;
+        type = elementFieldType(*list, steps->last());
+        if (!type)
+            return QStringLiteral("--set %1: %2 has no field '%3'").arg(key, qs(list->key), steps->last());
         // A list the document leaves out is the default list: index into that.
         const QStringList listSteps = *json::splitPath(qs(list->key));
         if (json::get(root, listSteps).isUndefined())
