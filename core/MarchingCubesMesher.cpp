@@ -182,7 +182,7 @@ void scanRows(const FieldView& f, const glm::ivec3& c0, const glm::ivec3& n, std
     }
 }
 
-void meshBlock(const FieldView& f, BlockWork& b)
+void resetBlock(BlockWork& b)
 {
     b.positions.clear();
     b.normals.clear();
@@ -190,89 +190,170 @@ void meshBlock(const FieldView& f, BlockWork& b)
     b.shared.clear();
     b.foreign.clear();
     const glm::ivec3 n = b.c1 - b.c0;
-    for (int s = 0; s < 2; ++s) {
-        b.xEdges[size_t(s)].reset(size_t(n.y + 1) * size_t(n.x));
-        b.yEdges[size_t(s)].reset(size_t(n.y) * size_t(n.x + 1));
+    for (size_t s = 0; s < 2; ++s) {
+        b.xEdges[s].reset(size_t(n.y + 1) * size_t(n.x));
+        b.yEdges[s].reset(size_t(n.y) * size_t(n.x + 1));
     }
     b.zEdges.reset(size_t(n.y + 1) * size_t(n.x + 1));
-    const auto& tables = mc::kTables;
-    scanRows(f, b.c0, n, b.rows);
-    const size_t rowsY = size_t(n.y + 1);
+}
 
+// The cells [lo, hi) of the block's row of cells (lj, lk) that can hold surface, in block coordinates;
+// false when none can. Outside the union of the four sample rows' spans a cell is inactive when the
+// rows agree on each side.
+bool activeCells(const BlockWork& b, int lj, int lk, int& lo, int& hi)
+{
+    const int cells = b.c1.x - b.c0.x;
+    const size_t rowsY = size_t(b.c1.y - b.c0.y + 1);
+    const RowSpan* r[4] = {
+        &b.rows[size_t(lk) * rowsY + size_t(lj)], &b.rows[size_t(lk) * rowsY + size_t(lj + 1)],
+        &b.rows[size_t(lk + 1) * rowsY + size_t(lj)], &b.rows[size_t(lk + 1) * rowsY + size_t(lj + 1)]};
+    lo = std::min({r[0]->first, r[1]->first, r[2]->first, r[3]->first});
+    hi = std::max({r[0]->last, r[1]->last, r[2]->last, r[3]->last});
+    const bool l = r[0]->leftSolid;
+    if (r[1]->leftSolid != l || r[2]->leftSolid != l || r[3]->leftSolid != l) lo = 0;
+    const bool h = r[0]->rightSolid;
+    if (r[1]->rightSolid != h || r[2]->rightSolid != h || r[3]->rightSolid != h) hi = cells;
+    return lo < hi;
+}
+
+// Where each of a cell's 12 edges keeps its vertex, for the cell at local x = 0 of a row of cells: the
+// inner loop then indexes by x alone, with no branch on the edge's axis.
+struct RowEdges {
+    int32_t* slots[12];
+    EdgeCache* cache[12];
+};
+
+RowEdges rowEdges(BlockWork& b, int lj, int lk)
+{
+    const int nx = b.c1.x - b.c0.x;
+    RowEdges row;
+    for (size_t e = 0; e < 12; ++e) {
+        const mc::CellEdge& ce = mc::kCellEdge[e];
+        EdgeCache* cache;
+        size_t slot;
+        if (ce.axis == 0) {
+            cache = &b.xEdges[size_t((lk + ce.dz) & 1)];
+            slot = size_t(lj + ce.dy) * size_t(nx);
+        } else if (ce.axis == 1) {
+            cache = &b.yEdges[size_t((lk + ce.dz) & 1)];
+            slot = size_t(lj) * size_t(nx + 1) + size_t(ce.dx);
+        } else {
+            cache = &b.zEdges;
+            slot = size_t(lj + ce.dy) * size_t(nx + 1) + size_t(ce.dx);
+        }
+        row.slots[e] = cache->slots.data() + slot;
+        row.cache[e] = cache;
+    }
+    return row;
+}
+
+// Triangulates the grid cells [lo, hi) of the row of cells (j, k).
+void meshRow(const FieldView& f, BlockWork& b, const RowEdges& row, int j, int k, int lo, int hi)
+{
+    const float* v00 = f.v + f.index(0, j, k);
+    const float* v10 = f.v + f.index(0, j + 1, k);
+    const float* v01 = f.v + f.index(0, j, k + 1);
+    const float* v11 = f.v + f.index(0, j + 1, k + 1);
+    auto column = [&](int i) {
+        return unsigned(v00[i] > 0.0f) | unsigned(v10[i] > 0.0f) << 1 | unsigned(v01[i] > 0.0f) << 2 |
+               unsigned(v11[i] > 0.0f) << 3;
+    };
+    const auto& tables = mc::kTables;
+    unsigned left = column(lo);
+    for (int i = lo; i < hi; ++i) {
+        const unsigned right = column(i + 1);
+        const unsigned c = unsigned(kLowX[left]) | kHighX[right];
+        left = right;
+        if (c == 0 || c == 255) continue;
+        const int li = i - b.c0.x;
+        const int8_t* tri = tables.triangles[c].data();
+        const int count = tables.triangleCount[c] * 3;
+        for (int t = 0; t < count; ++t) {
+            const int e = tri[t];
+            int32_t& vertex = row.slots[e][li];
+            if (vertex < 0) {
+                const mc::CellEdge& ce = mc::kCellEdge[size_t(e)];
+                vertex = int32_t(makeVertex(f, b, {i + ce.dx, j + ce.dy, k + ce.dz}, ce.axis));
+                row.cache[e]->touched.push_back(uint32_t(&vertex - row.cache[e]->slots.data()));
+            }
+            b.indices.push_back(uint32_t(vertex));
+        }
+    }
+}
+
+void meshBlock(const FieldView& f, BlockWork& b)
+{
+    resetBlock(b);
+    const glm::ivec3 n = b.c1 - b.c0;
+    scanRows(f, b.c0, n, b.rows);
     for (int lk = 0; lk < n.z; ++lk) {
-        const int k = b.c0.z + lk;
+        // Slice lk's cells use the edge caches of slices lk and lk + 1; the latter held lk - 1.
         b.xEdges[size_t((lk + 1) & 1)].clear();
         b.yEdges[size_t((lk + 1) & 1)].clear();
         b.zEdges.clear();
         for (int lj = 0; lj < n.y; ++lj) {
-            const int j = b.c0.y + lj;
-            const RowSpan* r[4] = {&b.rows[size_t(lk) * rowsY + size_t(lj)],
-                                   &b.rows[size_t(lk) * rowsY + size_t(lj + 1)],
-                                   &b.rows[size_t(lk + 1) * rowsY + size_t(lj)],
-                                   &b.rows[size_t(lk + 1) * rowsY + size_t(lj + 1)]};
-            int lo = std::min({r[0]->first, r[1]->first, r[2]->first, r[3]->first});
-            int hi = std::max({r[0]->last, r[1]->last, r[2]->last, r[3]->last});
-            const bool l = r[0]->leftSolid;
-            if (r[1]->leftSolid != l || r[2]->leftSolid != l || r[3]->leftSolid != l) lo = 0;
-            const bool h = r[0]->rightSolid;
-            if (r[1]->rightSolid != h || r[2]->rightSolid != h || r[3]->rightSolid != h) hi = n.x;
-            if (lo >= hi) continue;
-            lo += b.c0.x; // to grid cells
-            hi += b.c0.x;
-
-            const float* v00 = f.v + f.index(0, j, k);
-            const float* v10 = f.v + f.index(0, j + 1, k);
-            const float* v01 = f.v + f.index(0, j, k + 1);
-            const float* v11 = f.v + f.index(0, j + 1, k + 1);
-            auto column = [&](int i) {
-                return unsigned(v00[i] > 0.0f) | unsigned(v10[i] > 0.0f) << 1 | unsigned(v01[i] > 0.0f) << 2 |
-                       unsigned(v11[i] > 0.0f) << 3;
-            };
-            // Where each of a cell's 12 edges keeps its vertex, for the cell at li = 0 of this row: the
-            // inner loop then indexes by li alone, with no branch on the edge's axis.
-            int32_t* edgeSlots[12];
-            EdgeCache* edgeCache[12];
-            for (int e = 0; e < 12; ++e) {
-                const mc::CellEdge& ce = mc::kCellEdge[size_t(e)];
-                EdgeCache* cache;
-                size_t slot;
-                if (ce.axis == 0) {
-                    cache = &b.xEdges[size_t((lk + ce.dz) & 1)];
-                    slot = size_t(lj + ce.dy) * size_t(n.x);
-                } else if (ce.axis == 1) {
-                    cache = &b.yEdges[size_t((lk + ce.dz) & 1)];
-                    slot = size_t(lj) * size_t(n.x + 1) + size_t(ce.dx);
-                } else {
-                    cache = &b.zEdges;
-                    slot = size_t(lj + ce.dy) * size_t(n.x + 1) + size_t(ce.dx);
-                }
-                edgeSlots[e] = cache->slots.data() + slot;
-                edgeCache[e] = cache;
-            }
-
-            unsigned left = column(lo);
-            for (int i = lo; i < hi; ++i) {
-                const unsigned right = column(i + 1);
-                const unsigned c = unsigned(kLowX[left]) | kHighX[right];
-                left = right;
-                if (c == 0 || c == 255) continue;
-                const int li = i - b.c0.x;
-                const int8_t* tri = tables.triangles[c].data();
-                const int count = tables.triangleCount[c] * 3;
-                for (int t = 0; t < count; ++t) {
-                    const int e = tri[t];
-                    int32_t& vertex = edgeSlots[e][li];
-                    if (vertex < 0) {
-                        const mc::CellEdge& ce = mc::kCellEdge[size_t(e)];
-                        vertex = int32_t(makeVertex(f, b, {i + ce.dx, j + ce.dy, k + ce.dz}, ce.axis));
-                        edgeCache[e]->touched.push_back(uint32_t(&vertex - edgeCache[e]->slots.data()));
-                    }
-                    b.indices.push_back(uint32_t(vertex));
-                }
-            }
+            int lo, hi;
+            if (!activeCells(b, lj, lk, lo, hi)) continue;
+            meshRow(f, b, rowEdges(b, lj, lk), b.c0.y + lj, b.c0.z + lk, b.c0.x + lo, b.c0.x + hi);
         }
     }
     std::sort(b.shared.begin(), b.shared.end());
+}
+
+// Numbers owned vertices block after block, points foreign ones at their owner's number, and writes the
+// blocks' vertices and triangles into one mesh. Returns how many blocks made triangles.
+size_t weld(const FieldView& f, std::vector<BlockWork>& blocks, glm::ivec3 nb, int bc, int threads, Mesh& out)
+{
+    const size_t blockCount = blocks.size();
+    size_t activeBlocks = 0;
+    uint32_t vertexCount = 0;
+    size_t indexCount = 0;
+    for (BlockWork& b : blocks) {
+        b.firstVertex = vertexCount;
+        b.firstIndex = indexCount;
+        b.owned = uint32_t(b.positions.size() - b.foreign.size());
+        vertexCount += b.owned;
+        indexCount += b.indices.size();
+        activeBlocks += b.indices.empty() ? 0 : 1;
+    }
+    parallelFor(blockCount, threads, [&](size_t bi) {
+        BlockWork& b = blocks[bi];
+        // Foreign vertices were recorded as they were made, so in increasing local order.
+        b.remap.resize(b.positions.size());
+        uint32_t next = b.firstVertex;
+        size_t fi = 0;
+        for (uint32_t v = 0; v < b.remap.size(); ++v) {
+            const bool foreign = fi < b.foreign.size() && b.foreign[fi].first == v;
+            fi += foreign ? 1 : 0;
+            b.remap[v] = foreign ? UINT32_MAX : next++;
+        }
+    });
+    out.positions.resize(vertexCount);
+    out.normals.resize(vertexCount);
+    out.indices.resize(indexCount);
+    parallelFor(blockCount, threads, [&](size_t bi) {
+        BlockWork& b = blocks[bi];
+        for (const auto& [local, key] : b.foreign) {
+            const size_t point = size_t(key / 3u);
+            const glm::ivec3 p(int(point % f.stride[1]), int((point / f.stride[1]) % size_t(f.points.y)),
+                               int(point / f.stride[2]));
+            glm::ivec3 owner;
+            for (int a = 0; a < 3; ++a) owner[a] = ownerBlock(p[a], bc, nb[a]);
+            const BlockWork& o =
+                blocks[(size_t(owner.z) * size_t(nb.y) + size_t(owner.y)) * size_t(nb.x) + size_t(owner.x)];
+            const auto it = std::lower_bound(o.shared.begin(), o.shared.end(), std::make_pair(key, 0u));
+            // The owner always made this vertex: every cell around a crossed edge is active.
+            b.remap[local] = o.remap[it->second];
+        }
+        for (size_t v = 0; v < b.positions.size(); ++v) {
+            const uint32_t gv = b.remap[v];
+            if (gv - b.firstVertex >= b.owned) continue; // foreign: written by its owner
+            out.positions[gv] = b.positions[v];
+            out.normals[gv] = b.normals[v];
+        }
+        for (size_t i = 0; i < b.indices.size(); ++i) out.indices[b.firstIndex + i] = b.remap[b.indices[i]];
+    });
+    return activeBlocks;
 }
 
 } // namespace
@@ -330,54 +411,7 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
         return stats;
     }
 
-    // Weld: owned vertices are numbered block after block; foreign ones take their owner's number.
-    uint32_t vertexCount = 0;
-    size_t indexCount = 0;
-    for (BlockWork& b : blocks) {
-        b.firstVertex = vertexCount;
-        b.firstIndex = indexCount;
-        b.owned = uint32_t(b.positions.size() - b.foreign.size());
-        vertexCount += b.owned;
-        indexCount += b.indices.size();
-        stats.activeBlocks += b.indices.empty() ? 0 : 1;
-    }
-    parallelFor(blockCount, options.threads, [&](size_t bi) {
-        BlockWork& b = blocks[bi];
-        // Foreign vertices were recorded as they were made, so in increasing local order.
-        b.remap.resize(b.positions.size());
-        uint32_t next = b.firstVertex;
-        size_t fi = 0;
-        for (uint32_t v = 0; v < b.remap.size(); ++v) {
-            const bool foreign = fi < b.foreign.size() && b.foreign[fi].first == v;
-            fi += foreign ? 1 : 0;
-            b.remap[v] = foreign ? UINT32_MAX : next++;
-        }
-    });
-    out.positions.resize(vertexCount);
-    out.normals.resize(vertexCount);
-    out.indices.resize(indexCount);
-    parallelFor(blockCount, options.threads, [&](size_t bi) {
-        BlockWork& b = blocks[bi];
-        for (const auto& [local, key] : b.foreign) {
-            const size_t point = size_t(key / 3u);
-            const glm::ivec3 p(int(point % f.stride[1]), int((point / f.stride[1]) % size_t(f.points.y)),
-                               int(point / f.stride[2]));
-            glm::ivec3 owner;
-            for (int a = 0; a < 3; ++a) owner[a] = ownerBlock(p[a], bc, nb[a]);
-            const BlockWork& o =
-                blocks[(size_t(owner.z) * size_t(nb.y) + size_t(owner.y)) * size_t(nb.x) + size_t(owner.x)];
-            const auto it = std::lower_bound(o.shared.begin(), o.shared.end(), std::make_pair(key, 0u));
-            // The owner always made this vertex: every cell around a crossed edge is active.
-            b.remap[local] = o.remap[it->second];
-        }
-        for (size_t v = 0; v < b.positions.size(); ++v) {
-            const uint32_t gv = b.remap[v];
-            if (gv - b.firstVertex >= b.owned) continue; // foreign: written by its owner
-            out.positions[gv] = b.positions[v];
-            out.normals[gv] = b.normals[v];
-        }
-        for (size_t i = 0; i < b.indices.size(); ++i) out.indices[b.firstIndex + i] = b.remap[b.indices[i]];
-    });
+    stats.activeBlocks = weld(f, blocks, nb, bc, options.threads, out);
     return stats;
 }
 
