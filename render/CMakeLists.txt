@@ -1,6 +1,7 @@
 # strata_render: OpenGL 4.3 core renderers that draw into whatever context is current and a framebuffer
 # they are given. GL through libepoxy; no Qt GUI or widget headers (it must run headless through EGL).
 add_library(strata_render STATIC
+  HeadlessGlContext.cpp
   MeshPreviewRenderer.cpp
   ShaderProgram.cpp
 )

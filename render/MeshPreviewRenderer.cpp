@@ -2,6 +2,7 @@
 
 #include "OrbitCamera.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -16,21 +17,21 @@ MeshPreviewRenderer::~MeshPreviewRenderer() = default; // GL objects need releas
 bool MeshPreviewRenderer::initialize()
 {
     error_.clear();
-    const int major = epoxy_gl_version() / 10, minor = epoxy_gl_version() % 10;
-    if (major * 10 + minor < kRequiredMajor * 10 + kRequiredMinor) {
-        error_ = "Strata needs OpenGL " + std::to_string(kRequiredMajor) + "." +
-                 std::to_string(kRequiredMinor) + " core; this context is OpenGL " + std::to_string(major) +
-                 "." + std::to_string(minor) + " (" +
-                 reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + ")";
+    const int version = epoxy_gl_version();
+    if (version < kRequiredMajor * 10 + kRequiredMinor) {
+        error_ = "Strata needs OpenGL " + std::to_string(kRequiredMajor) + "." + std::to_string(kRequiredMinor) +
+                 " core; this context is OpenGL " + std::to_string(version / 10) + "." +
+                 std::to_string(version % 10) + " (" + reinterpret_cast<const char*>(glGetString(GL_RENDERER)) +
+                 ")";
         return false;
     }
-    if (!meshProgram_.build("mesh_preview.vert", "mesh_preview.frag")) {
-        error_ = meshProgram_.error();
-        return false;
-    }
-    if (!backgroundProgram_.build("background.vert", "background.frag")) {
-        error_ = backgroundProgram_.error();
-        return false;
+    for (auto [program, vs, fs] : {std::tuple{&meshProgram_, "mesh_preview.vert", "mesh_preview.frag"},
+                                   std::tuple{&backgroundProgram_, "background.vert", "background.frag"},
+                                   std::tuple{&displayProgram_, "fullscreen.vert", "display.frag"}}) {
+        if (!program->build(vs, fs)) {
+            error_ = program->error();
+            return false;
+        }
     }
     glGenVertexArrays(1, &vao_);
     glGenVertexArrays(1, &emptyVao_);
@@ -64,56 +65,142 @@ void MeshPreviewRenderer::upload(const Mesh& mesh)
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(),
                  GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)),
-                 mesh.indices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(),
+                 GL_STATIC_DRAW);
     indexCount_ = mesh.indices.size();
 }
 
-void MeshPreviewRenderer::render(const PreviewFrame& f)
+void MeshPreviewRenderer::ensureTargets(glm::ivec2 size)
 {
-    glBindFramebuffer(GL_FRAMEBUFFER, f.framebuffer);
-    glViewport(0, 0, f.width, f.height);
+    if (size == sceneSize_ && framebuffer_) return;
+    releaseTargets();
+    sceneSize_ = size;
+    glGenRenderbuffers(1, &msColour_);
+    glBindRenderbuffer(GL_RENDERBUFFER, msColour_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_RGBA16F, size.x, size.y);
+    glGenRenderbuffers(1, &msDepth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_DEPTH_COMPONENT24, size.x, size.y);
+    glGenFramebuffers(1, &msFramebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColour_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msDepth_);
+
+    glGenTextures(1, &sceneTexture_);
+    glBindTexture(GL_TEXTURE_2D, sceneTexture_);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA16F, size.x, size.y);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glGenFramebuffers(1, &framebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, sceneTexture_, 0);
+}
+
+void MeshPreviewRenderer::renderScene(const PreviewFrame& f)
+{
+    const glm::ivec4 tile = f.tile.z > 0 ? f.tile : glm::ivec4(0, 0, f.width, f.height);
+    ensureTargets({tile.z, tile.w});
+    lastDebug_ = f.debug;
+    glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
+    glViewport(0, 0, tile.z, tile.w);
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
-    glClearColor(0.05f, 0.05f, 0.06f, 1.0f);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (!meshProgram_.valid()) return;
 
+    // The tile's part of the whole image in NDC; the projection is scaled and shifted so it fills the tile.
+    const glm::vec2 lo = glm::vec2(tile.x, tile.y) / glm::vec2(f.width, f.height) * 2.0f - 1.0f;
+    const glm::vec2 hi = glm::vec2(tile.x + tile.z, tile.y + tile.w) / glm::vec2(f.width, f.height) * 2.0f - 1.0f;
     glDisable(GL_DEPTH_TEST);
     glUseProgram(backgroundProgram_.id());
+    glUniform4f(backgroundProgram_.uniform("u_ndcRect"), lo.x, lo.y, hi.x, hi.y);
     glBindVertexArray(emptyVao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 
-    if (indexCount_ == 0) return;
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE); // cut-open volumes show their inside at the grid boundary
-    const float aspect = float(f.width) / float(std::max(f.height, 1));
-    const float far = std::max(100.0f, f.camera.distance * 4.0f);
-    const glm::mat4 vp =
-        OrbitCamera::projection(f.camera, aspect, far * 1e-4f, far) * OrbitCamera::view(f.camera);
-    const float az = glm::radians(f.light.azimuth), el = glm::radians(f.light.elevation);
-    const glm::vec3 sun(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
-    const glm::vec3 eye = OrbitCamera::eye(f.camera);
-
-    glUseProgram(meshProgram_.id());
-    glUniformMatrix4fv(meshProgram_.uniform("u_viewProjection"), 1, GL_FALSE, glm::value_ptr(vp));
-    glUniform3fv(meshProgram_.uniform("u_eye"), 1, glm::value_ptr(eye));
-    glUniform3fv(meshProgram_.uniform("u_sunDirection"), 1, glm::value_ptr(sun));
-    const glm::vec3 sunColour = f.light.colour * f.light.intensity * 0.6f;
-    glUniform3fv(meshProgram_.uniform("u_sunColour"), 1, glm::value_ptr(sunColour));
-    glUniform1i(meshProgram_.uniform("u_debugView"), int(f.debug));
-    glUniform1f(meshProgram_.uniform("u_fogDensity"), 0.02f);
-    glBindVertexArray(vao_);
-    glDrawElements(GL_TRIANGLES, GLsizei(indexCount_), GL_UNSIGNED_INT, nullptr);
+    if (indexCount_ > 0) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glDisable(GL_CULL_FACE); // cut-open volumes show their inside at the grid boundary
+        const float aspect = float(f.width) / float(std::max(f.height, 1));
+        const float far = std::max(100.0f, f.camera.distance * 4.0f);
+        const glm::vec2 scale = 2.0f / (hi - lo), offset = -(hi + lo) / (hi - lo);
+        glm::mat4 toTile(1.0f);
+        toTile[0][0] = scale.x;
+        toTile[1][1] = scale.y;
+        toTile[3][0] = offset.x;
+        toTile[3][1] = offset.y;
+        const glm::mat4 vp = toTile * OrbitCamera::projection(f.camera, aspect, far * 1e-4f, far) *
+                             OrbitCamera::view(f.camera);
+        const float az = glm::radians(f.light.azimuth), el = glm::radians(f.light.elevation);
+        const glm::vec3 sun(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+        const glm::vec3 eye = OrbitCamera::eye(f.camera);
+        glUseProgram(meshProgram_.id());
+        glUniformMatrix4fv(meshProgram_.uniform("u_viewProjection"), 1, GL_FALSE, glm::value_ptr(vp));
+        glUniform3fv(meshProgram_.uniform("u_eye"), 1, glm::value_ptr(eye));
+        glUniform3fv(meshProgram_.uniform("u_sunDirection"), 1, glm::value_ptr(sun));
+        const glm::vec3 sunColour = f.light.colour * f.light.intensity * 0.6f;
+        glUniform3fv(meshProgram_.uniform("u_sunColour"), 1, glm::value_ptr(sunColour));
+        glUniform1i(meshProgram_.uniform("u_debugView"), int(f.debug));
+        glUniform1f(meshProgram_.uniform("u_fogDensity"), 0.02f);
+        glBindVertexArray(vao_);
+        glDrawElements(GL_TRIANGLES, GLsizei(indexCount_), GL_UNSIGNED_INT, nullptr);
+    }
     glBindVertexArray(0);
     glUseProgram(0);
+    // Resolve the samples into the texture the view transform reads.
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msFramebuffer_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_);
+    glBlitFramebuffer(0, 0, tile.z, tile.w, 0, 0, tile.z, tile.w, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void MeshPreviewRenderer::present(GLuint framebuffer, const ColourSettings& colour)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, sceneSize_.x, sceneSize_.y);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    if (!displayProgram_.valid() || !sceneTexture_) {
+        // A visible failure, never a black image: magenta.
+        glClearColor(0.8f, 0.0f, 0.8f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        return;
+    }
+    glUseProgram(displayProgram_.id());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, sceneTexture_);
+    glUniform1i(displayProgram_.uniform("u_scene"), 0);
+    glUniform1f(displayProgram_.uniform("u_exposure"), colour.exposure);
+    glUniform1i(displayProgram_.uniform("u_raw"), lastDebug_ == DebugView::Shaded ? 0 : 1);
+    glBindVertexArray(emptyVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+void MeshPreviewRenderer::readScene(uint16_t* rgbaHalf)
+{
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, sceneSize_.x, sceneSize_.y, GL_RGBA, GL_HALF_FLOAT, rgbaHalf);
+}
+
+void MeshPreviewRenderer::releaseTargets()
+{
+    if (msFramebuffer_) glDeleteFramebuffers(1, &msFramebuffer_);
+    if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
+    if (msColour_) glDeleteRenderbuffers(1, &msColour_);
+    if (msDepth_) glDeleteRenderbuffers(1, &msDepth_);
+    if (sceneTexture_) glDeleteTextures(1, &sceneTexture_);
+    msFramebuffer_ = framebuffer_ = msColour_ = msDepth_ = sceneTexture_ = 0;
+    sceneSize_ = {0, 0};
 }
 
 void MeshPreviewRenderer::release()
 {
     meshProgram_.release();
     backgroundProgram_.release();
+    displayProgram_.release();
+    releaseTargets();
     if (vertexBuffer_) glDeleteBuffers(1, &vertexBuffer_);
     if (indexBuffer_) glDeleteBuffers(1, &indexBuffer_);
     if (vao_) glDeleteVertexArrays(1, &vao_);

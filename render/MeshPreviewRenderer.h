@@ -1,13 +1,16 @@
 #pragma once
-// Draws a terrain mesh with simple lighting and AO into the framebuffer it is given, with whatever GL
-// context is current (a QOpenGLWidget's, or a headless EGL one). The foundation's renderer; the GPU
-// terrain renderer replaces it.
+// Draws a terrain mesh with simple lighting and AO, with whatever GL context is current (a QOpenGLWidget's
+// or a headless EGL one). A frame is drawn in two steps, as every Strata renderer does:
+//   renderScene()  the scene into an internal scene-linear HDR target (RGBA16F, 4x multisampled, resolved),
+//   present()      the view transform from that target into the framebuffer the caller gives.
+// The foundation's renderer; the GPU terrain renderer replaces its scene step.
 
 #include "Mesh.h"
 #include "ProjectSettings.h"
 #include "ShaderProgram.h"
 
-#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 #include <string>
 
@@ -17,9 +20,11 @@ struct PreviewFrame {
     CameraSettings camera;
     LightSettings light;
     DebugView debug = DebugView::Shaded;
-    int width = 1;
+    int width = 1;  // the whole image
     int height = 1;
-    GLuint framebuffer = 0;
+    // The part of the whole image this frame draws (x, y, width, height in pixels, y up), for renders
+    // larger than the GL limits; the whole image by default (a zero width).
+    glm::ivec4 tile{0, 0, 0, 0};
 };
 
 class MeshPreviewRenderer {
@@ -29,20 +34,35 @@ public:
     // With a context current; false with error() set (version too old, shader failure).
     bool initialize();
     void upload(const Mesh& mesh);
-    void render(const PreviewFrame& frame);
+    void renderScene(const PreviewFrame& frame);
+    // The view transform (exposure, filmic curve, sRGB; pass-through for debug views) of the last scene
+    // into `framebuffer`, at its origin, the tile's size.
+    void present(GLuint framebuffer, const ColourSettings& colour);
+    // The last scene's scene-linear pixels, RGBA half floats, rows bottom-up.
+    void readScene(uint16_t* rgbaHalf);
     // Frees every GL object; call with the same context current (QOpenGLWidget::aboutToBeDestroyed).
     void release();
 
     const std::string& error() const { return error_; }
     size_t triangleCount() const { return indexCount_ / 3; }
+    glm::ivec2 sceneSize() const { return sceneSize_; }
 
     static constexpr int kRequiredMajor = 4;
     static constexpr int kRequiredMinor = 3;
+    static constexpr int kSamples = 4;
 
 private:
+    void ensureTargets(glm::ivec2 size);
+    void releaseTargets();
+
     ShaderProgram meshProgram_;
     ShaderProgram backgroundProgram_;
+    ShaderProgram displayProgram_;
     GLuint vao_ = 0, vertexBuffer_ = 0, indexBuffer_ = 0, emptyVao_ = 0;
+    GLuint msFramebuffer_ = 0, msColour_ = 0, msDepth_ = 0; // multisampled scene
+    GLuint framebuffer_ = 0, sceneTexture_ = 0;             // resolved scene
+    glm::ivec2 sceneSize_{0, 0};
+    DebugView lastDebug_ = DebugView::Shaded;
     size_t indexCount_ = 0;
     std::string error_;
 };

@@ -10,6 +10,8 @@ qt_add_resources(strata_shaders "shaders"
     colour.glsl
     density.glsl
     density_uniforms.glsl
+    display.frag
+    fullscreen.vert
     mesh_preview.frag
     mesh_preview.vert
 )

@@ -1,9 +1,8 @@
 #version 430 core
 // Simple lighting for the foundation's preview: a sun (Lambert), a sky/ground hemisphere ambient scaled
-// by the vertex AO, a rock colour that turns mossy on upward faces, light distance fog. Output is
-// display-encoded sRGB here; the OCIO view transform replaces this encode when the colour pipeline lands.
-
-#include "colour.glsl"
+// by the vertex AO, a rock colour that turns mossy on upward faces, light distance fog. Writes
+// scene-linear colour into the HDR target; display.frag applies the view transform. Debug views write
+// the values to show as they are (display.frag passes them through, like a Raw view).
 
 in vec3 v_position;
 in vec3 v_normal;
@@ -29,7 +28,7 @@ void main()
         return;
     }
     if (u_debugView == 2) {
-        o_colour = vec4(linearToSrgb(vec3(v_ao)), 1.0);
+        o_colour = vec4(vec3(v_ao), 1.0);
         return;
     }
     vec3 rock = vec3(0.40, 0.33, 0.26);
@@ -42,5 +41,5 @@ void main()
     vec3 lit = albedo * (u_sunColour * sun * mix(0.5, 1.0, v_ao) + ambient * v_ao * v_ao);
     float fog = 1.0 - exp(-u_fogDensity * length(v_position - u_eye));
     lit = mix(lit, kSkyColour * 0.35, fog);
-    o_colour = vec4(linearToSrgb(filmic(lit)), 1.0);
+    o_colour = vec4(lit, 1.0);
 }

@@ -124,6 +124,7 @@ bool MainWindow::openProject(const QString& path)
     setWindowTitle(tr("%1 - Strata").arg(QFileInfo(path).fileName()));
     viewport_->setCamera(project_.camera);
     viewport_->setLight(project_.light);
+    viewport_->setColour(project_.colour);
     viewport_->setDebugView(project_.view.debug);
     viewport_->setFallbackBounds(project_.grid.boundsMin, project_.grid.boundsMax);
     meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));

@@ -76,8 +76,8 @@ void TerrainViewport::paintGL()
     f.debug = debug_;
     f.width = int(width() * dpr);
     f.height = int(height() * dpr);
-    f.framebuffer = defaultFramebufferObject();
-    renderer_->render(f);
+    renderer_->renderScene(f);
+    renderer_->present(defaultFramebufferObject(), colour_);
 }
 
 void TerrainViewport::setMesh(std::shared_ptr<const Mesh> mesh)
@@ -96,6 +96,12 @@ void TerrainViewport::setCamera(const CameraSettings& camera)
 void TerrainViewport::setLight(const LightSettings& light)
 {
     light_ = light;
+    update();
+}
+
+void TerrainViewport::setColour(const ColourSettings& colour)
+{
+    colour_ = colour;
     update();
 }
 

@@ -27,6 +27,7 @@ public:
     void setCamera(const CameraSettings& camera);
     const CameraSettings& camera() const { return camera_; }
     void setLight(const LightSettings& light);
+    void setColour(const ColourSettings& colour);
     void setDebugView(DebugView view);
     DebugView debugView() const { return debug_; }
     // Targets the mesh's bounds (the grid's when there is no mesh).
@@ -59,6 +60,7 @@ private:
     QString glError_;
     CameraSettings camera_;
     LightSettings light_;
+    ColourSettings colour_;
     DebugView debug_ = DebugView::Shaded;
     glm::vec3 boundsLo_{-1.0f}, boundsHi_{1.0f};
     QPoint lastMouse_;
