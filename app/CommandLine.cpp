@@ -1,6 +1,9 @@
 #include "CommandLine.h"
 
+#include "HeadlessGlContext.h"
+#include "ImageFile.h"
 #include "MeshExport.h"
+#include "OffscreenRender.h"
 #include "ParamReference.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
@@ -35,6 +38,9 @@ struct Options {
     QStringList overrides;
     int threads = 0;
     bool ambientOcclusion = true;
+    QString size = QStringLiteral("1280x720");
+    QString view = QStringLiteral("terrain");
+    int bitDepth = 0;
 };
 
 int usage(const QString& message)
@@ -76,6 +82,23 @@ std::optional<Options> parse(const QStringList& args, int& exitCode)
                 exitCode = usage(
                     QStringLiteral("--threads: expected a whole number from 0 (all cores) to 1024, got '%1'")
                         .arg(*v));
+                return std::nullopt;
+            }
+        } else if (a == QLatin1String("--size")) {
+            auto v = value("--size");
+            if (!v) return std::nullopt;
+            o.size = *v;
+        } else if (a == QLatin1String("--view")) {
+            auto v = value("--view");
+            if (!v) return std::nullopt;
+            o.view = *v;
+        } else if (a == QLatin1String("--depth")) {
+            auto v = value("--depth");
+            if (!v) return std::nullopt;
+            bool ok = false;
+            o.bitDepth = v->toInt(&ok);
+            if (!ok) {
+                exitCode = usage(QStringLiteral("--depth: expected 8, 16 or 32, got '%1'").arg(*v));
                 return std::nullopt;
             }
         } else if (a == QLatin1String("--no-ao")) {
@@ -144,6 +167,70 @@ int mesh(const Options& o)
     return 0;
 }
 
+// "1920x1080" -> (1920, 1080); nullopt with a message otherwise.
+std::optional<std::pair<int, int>> parseSize(const QString& text, QString& error)
+{
+    const QStringList parts = text.toLower().split(QLatin1Char('x'));
+    bool okW = false, okH = false;
+    const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0, h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
+    if (!okW || !okH) {
+        error = QStringLiteral("--size: expected WIDTHxHEIGHT such as 1920x1080, got '%1'").arg(text);
+        return std::nullopt;
+    }
+    if (w < 1 || h < 1 || w > render::kMaxImageSide || h > render::kMaxImageSide) {
+        error = QStringLiteral("--size %1: each side must be from 1 to %2 pixels").arg(text).arg(render::kMaxImageSide);
+        return std::nullopt;
+    }
+    return std::pair{w, h};
+}
+
+int renderCommand(const Options& o)
+{
+    if (o.output.isEmpty())
+        return usage(QStringLiteral("render: where to? (strata render PROJECT -o IMAGE.png|.jpg|.tif|.exr)"));
+    if (!render::imageFormatForPath(o.output))
+        return usage(QStringLiteral("render: %1: unknown image format (use .png, .jpg, .tif or .exr)").arg(o.output));
+    QString error;
+    const auto size = parseSize(o.size, error);
+    if (!size) return usage(error);
+    if (o.view != QLatin1String("terrain")) {
+        if (o.view == QLatin1String("materials"))
+            return usage(QStringLiteral("--view materials: the material preview is not built yet; only "
+                                        "--view terrain renders"));
+        return usage(QStringLiteral("--view: expected terrain or materials, got '%1'").arg(o.view));
+    }
+    std::optional<Project> p = load(o);
+    if (!p) return kExitInvalid;
+    if (!o.ambientOcclusion) p->ao.strength = 0.0f;
+    TerrainBuilder builder;
+    Mesh mesh;
+    const TerrainBuildStats stats = builder.build(*p, mesh, o.threads);
+
+    render::HeadlessGlContext gl;
+    if (!gl.create()) {
+        err() << "strata: render: " << QString::fromStdString(gl.error()) << "\n";
+        return kExitInvalid;
+    }
+    render::RenderedImage image;
+    if (const std::string e = render::renderImage(*p, mesh, size->first, size->second, image); !e.empty()) {
+        err() << "strata: render: " << QString::fromStdString(e) << "\n";
+        return kExitInvalid;
+    }
+    const QString imageDir = QFileInfo(o.output).absolutePath();
+    if (auto e = render::writeImage(o.output, image, {o.bitDepth}, projectToBytes(*p, imageDir))) {
+        err() << "strata: " << *e << "\n";
+        return kExitInvalid;
+    }
+    out() << QStringLiteral("%1: %2x%3, %4 triangles (mesh %5 ms, render on %6) -> %7\n")
+                 .arg(o.project)
+                 .arg(size->first)
+                 .arg(size->second)
+                 .arg(mesh.triangleCount())
+                 .arg(stats.totalMs(), 0, 'f', 0)
+                 .arg(QString::fromStdString(gl.description()), o.output);
+    return 0;
+}
+
 } // namespace
 
 QString helpText()
@@ -157,6 +244,10 @@ QString helpText()
         "  strata mesh PROJECT -o FILE.obj|.ply [--set K=V ...] [--threads N] [--no-ao]\n"
         "                                       polygonise on the CPU and export positions, normals and\n"
         "                                       ambient occlusion (OBJ: vertex colour, PLY: 'ao' property)\n"
+        "  strata render PROJECT -o IMAGE.png|.jpg|.tif|.exr [--size WxH] [--view terrain] [--depth N]\n"
+        "                [--set K=V ...]        render the project's camera headless (no display, EGL);\n"
+        "                                       PNG/JPEG/TIFF through the view transform, EXR scene-linear;\n"
+        "                                       PNG and EXR carry the project (strata IMAGE reopens it)\n"
         "  strata help params                   every project parameter: type, default, range, meaning\n"
         "  strata --help | --version\n"
         "\n"
@@ -167,6 +258,8 @@ QString helpText()
         "  -o, --output FILE the file to write\n"
         "  --threads N       worker threads (0, the default: one per core)\n"
         "  --no-ao           skip ambient occlusion (exported as 1)\n"
+        "  --size WxH        image size, 1 to 8192 per side (default 1280x720)\n"
+        "  --depth N         bits per channel: PNG/TIFF 8 or 16, EXR 16 (half) or 32 (float)\n"
         "\n"
         "Exit status: 0 success, 1 invalid input or failed write, 2 usage error.\n"
         "The subcommands need no display.\n");
@@ -195,7 +288,7 @@ int runCommandLine(const QStringList& args)
         out() << "strata " STRATA_VERSION "\n";
         return 0;
     }
-    if (first != QLatin1String("validate") && first != QLatin1String("mesh")) {
+    if (first != QLatin1String("validate") && first != QLatin1String("mesh") && first != QLatin1String("render")) {
         if (first.startsWith(QLatin1Char('-')))
             return usage(QStringLiteral("unknown option '%1'").arg(first));
         return usage(
@@ -204,6 +297,7 @@ int runCommandLine(const QStringList& args)
     int exitCode = 0;
     const std::optional<Options> o = parse(args, exitCode);
     if (!o) return exitCode;
+    if (o->command == QLatin1String("render")) return renderCommand(*o);
     return o->command == QLatin1String("validate") ? validate(*o) : mesh(*o);
 }
 

@@ -3,7 +3,16 @@
 add_library(strata_render STATIC
   HeadlessGlContext.cpp
   MeshPreviewRenderer.cpp
+  OffscreenRender.cpp
   ShaderProgram.cpp
 )
 target_include_directories(strata_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_render PUBLIC strata_core strata_shaders PkgConfig::EPOXY PRIVATE strata_warnings)
+target_link_libraries(strata_render PUBLIC strata_core strata_shaders PkgConfig::EPOXY PkgConfig::EGL
+  PRIVATE strata_warnings)
+
+# Image files through OpenImageIO, apart from strata_render so that binaries which write no images do not
+# load OpenImageIO (DESIGN.md: ~0.4 s of start-up). Debian's OIIO CMake package is broken: pkg-config.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
+add_library(strata_image STATIC ImageFile.cpp)
+target_include_directories(strata_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(strata_image PUBLIC strata_render PRIVATE PkgConfig::OIIO strata_warnings)

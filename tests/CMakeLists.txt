@@ -28,6 +28,12 @@ add_executable(strata_render_tests render/ShaderSourceTest.cpp)
 target_link_libraries(strata_render_tests PRIVATE strata_render GTest::gtest GTest::gtest_main)
 gtest_discover_tests(strata_render_tests DISCOVERY_TIMEOUT 60)
 
+# Headless rendering (surfaceless EGL) and image files (OpenImageIO).
+add_executable(strata_offscreen_tests render/OffscreenRenderTest.cpp)
+target_link_libraries(strata_offscreen_tests PRIVATE strata_image PkgConfig::OIIO GTest::gtest GTest::gtest_main)
+target_compile_definitions(strata_offscreen_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(strata_offscreen_tests DISCOVERY_TIMEOUT 60)
+
 # The strata binary run as a user runs it (no DISPLAY).
 add_executable(strata_cli_tests cli/CliTest.cpp)
 target_link_libraries(strata_cli_tests PRIVATE Qt6::Core GTest::gtest GTest::gtest_main)
@@ -41,7 +47,9 @@ gtest_discover_tests(strata_cli_tests DISCOVERY_TIMEOUT 60)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 add_executable(strata_gui_tests gui/MainWindowTest.cpp)
 target_link_libraries(strata_gui_tests PRIVATE strata_ui Qt6::Test)
-target_compile_definitions(strata_gui_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(strata_gui_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  STRATA_BINARY="$<TARGET_FILE:strata>")
+add_dependencies(strata_gui_tests strata)
 add_test(NAME gui.MainWindow
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:strata_gui_tests>)
 # Under the asan preset, leak checking is off for this test only: libdbus and Mesa's JIT-compiled

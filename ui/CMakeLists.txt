@@ -7,5 +7,5 @@ add_library(strata_ui STATIC
   TerrainViewport.cpp
 )
 target_include_directories(strata_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_ui PUBLIC strata_render strata_core strata_resources
+target_link_libraries(strata_ui PUBLIC strata_render strata_image strata_core strata_resources
   Qt6::Widgets Qt6::OpenGLWidgets PRIVATE strata_warnings)

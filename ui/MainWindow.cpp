@@ -3,6 +3,7 @@
 #include "TerrainRebuilder.h"
 #include "TerrainViewport.h"
 
+#include "ImageFile.h"
 #include "ProjectFile.h"
 
 #include <QAction>
@@ -62,8 +63,9 @@ void MainWindow::createMenus()
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* open = file->addAction(tr("&Open..."), this, [this] {
         const QString dir = path_.startsWith(QLatin1Char(':')) ? QString() : QFileInfo(path_).absolutePath();
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open Project"), dir,
-                                                       tr("Strata projects (*.json);;All files (*)"));
+        const QString p = QFileDialog::getOpenFileName(
+            this, tr("Open Project"), dir,
+            tr("Strata projects (*.json);;Images exported by Strata (*.png *.exr);;All files (*)"));
         if (!p.isEmpty()) openProject(p);
     });
     open->setShortcut(QKeySequence::Open);
@@ -103,7 +105,18 @@ void MainWindow::createMenus()
 
 bool MainWindow::openProject(const QString& path)
 {
-    const ProjectLoad r = loadProject(path);
+    // An image Strata exported carries its project: open that (a note says where it came from).
+    const bool fromImage = render::imageFormatForPath(path).has_value();
+    ProjectLoad r;
+    if (fromImage) {
+        QString error;
+        if (const auto json = render::readProjectFromImage(path, error))
+            r = parseProject(*json, QFileInfo(path).absolutePath());
+        else
+            r.errors.push_back({QString(), error});
+    } else {
+        r = loadProject(path);
+    }
     if (!r.ok()) {
         QStringList lines;
         for (const Diagnostic& e : r.errors) lines << e.toString();
@@ -130,6 +143,8 @@ bool MainWindow::openProject(const QString& path)
     meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));
     for (const Diagnostic& w : r.warnings)
         statusBar()->showMessage(tr("Warning: %1").arg(w.toString()), 8000);
+    if (fromImage)
+        statusBar()->showMessage(tr("Opened the project stored in the image %1").arg(QFileInfo(path).fileName()));
     rebuilder_->request(project_);
     return true;
 }

@@ -80,6 +80,43 @@ TEST(Cli, UsageErrorsExitTwo)
     EXPECT_EQ(strata({"mesh", kSphere, "-o", "/tmp/x.obj", "--threads", "many"}).exitCode, 2);
 }
 
+TEST(Cli, RenderWritesImagesHeadless)
+{
+    QTemporaryDir dir;
+    const QString png = dir.filePath("sphere.png");
+    const CommandResult r = strata({"render", kSphere, "-o", png, "--size", "200x150", "--set", "density.radius=0.5"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains("200x150"));
+    QFile f(png);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    EXPECT_TRUE(bytes.startsWith("\x89PNG"));
+    EXPECT_TRUE(bytes.contains("strata:project")) << "the project travels in a text chunk";
+    EXPECT_TRUE(bytes.contains("\"radius\": 0.5")) << "with the override applied";
+    for (const char* name : {"a.exr", "b.tif", "c.jpg"})
+        EXPECT_EQ(strata({"render", kSphere, "-o", dir.filePath(QLatin1String(name)), "--size", "32x32"}).exitCode, 0)
+            << name;
+    EXPECT_EQ(strata({"render", kSphere, "-o", dir.filePath("d.exr"), "--size", "32x32", "--depth", "32"}).exitCode, 0);
+}
+
+TEST(Cli, RenderRefusesBadRequests)
+{
+    QTemporaryDir dir;
+    const QString png = dir.filePath("x.png");
+    const CommandResult zero = strata({"render", kSphere, "-o", png, "--size", "0x100"});
+    EXPECT_EQ(zero.exitCode, 2);
+    EXPECT_TRUE(zero.err.contains("each side must be from 1 to 8192 pixels")) << zero.err.toStdString();
+    EXPECT_EQ(strata({"render", kSphere, "-o", png, "--size", "9000x9000"}).exitCode, 2);
+    EXPECT_TRUE(strata({"render", kSphere, "-o", png, "--size", "big"}).err.contains("expected WIDTHxHEIGHT"));
+    EXPECT_TRUE(strata({"render", kSphere, "-o", dir.filePath("x.bmp")}).err.contains("unknown image format"));
+    EXPECT_TRUE(strata({"render", kSphere, "-o", png, "--view", "materials"}).err.contains("not built yet"));
+    const CommandResult depth = strata({"render", kSphere, "-o", dir.filePath("x.jpg"), "--size", "8x8", "--depth", "16"});
+    EXPECT_EQ(depth.exitCode, 1);
+    EXPECT_TRUE(depth.err.contains("16-bit is not available for .jpg"));
+    EXPECT_FALSE(QFile::exists(png)) << "nothing written by refused requests";
+    EXPECT_EQ(strata({"render", kSphere, "-o", png, "--set", "density.radius=-1"}).exitCode, 1);
+}
+
 TEST(Cli, TheStudioWithoutADisplaySaysSoInsteadOfCrashing)
 {
     const CommandResult r = strata({kSphere});

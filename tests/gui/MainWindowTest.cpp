@@ -7,6 +7,8 @@
 #include "TerrainViewport.h"
 
 #include <QElapsedTimer>
+#include <QProcess>
+#include <QTemporaryDir>
 #include <QImage>
 #include <QMenuBar>
 #include <QStatusBar>
@@ -117,6 +119,25 @@ private Q_SLOTS:
         const QString triangles = QLocale().toString(qulonglong(expected.triangleCount()));
         QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 30000);
         QVERIFY2(w.meshStatus().startsWith(triangles), qPrintable(w.meshStatus()));
+    }
+
+    void opensTheProjectAnExportedImageCarries()
+    {
+        QTemporaryDir dir;
+        const QString png = dir.filePath(QStringLiteral("torus.png"));
+        QProcess cli;
+        cli.start(QStringLiteral(STRATA_BINARY),
+                  {QStringLiteral("render"), QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/torus.strata.json"),
+                   QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("64x64"), QStringLiteral("--set"),
+                   QStringLiteral("density.minorRadius=0.2")});
+        QVERIFY(cli.waitForFinished(60000));
+        QCOMPARE(cli.exitCode(), 0);
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openProject(png));
+        QCOMPARE(w.project().density.preset, strata::DensityPreset::Torus);
+        QCOMPARE(w.project().density.minorRadius, 0.2f);
+        QVERIFY(w.statusBar()->currentMessage().contains(QLatin1String("stored in the image")));
     }
 
     void opensTheBundledDefaultFromResources()

@@ -10,10 +10,10 @@ namespace {
 TEST(ShaderSource, IncludesExpandOnceWithLineDirectives)
 {
     std::string error;
-    const ShaderSource src = loadShaderSource("mesh_preview.frag", error);
+    const ShaderSource src = loadShaderSource("display.frag", error);
     ASSERT_TRUE(error.empty()) << error;
     ASSERT_EQ(src.files.size(), 2u);
-    EXPECT_EQ(src.files[0], "mesh_preview.frag");
+    EXPECT_EQ(src.files[0], "display.frag");
     EXPECT_EQ(src.files[1], "colour.glsl");
     EXPECT_EQ(src.text.rfind("#version 430 core\n", 0), 0u) << "#version stays first";
     EXPECT_NE(src.text.find("#line 1 1\n"), std::string::npos) << "the include starts at its line 1";

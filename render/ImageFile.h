@@ -1,0 +1,35 @@
+#pragma once
+// Writing rendered images with OpenImageIO, and reading back the project a Strata image carries.
+// Kept in its own library (strata_image) so that only the binaries that write images pay OpenImageIO's
+// start-up cost (~0.4 s, ~260 libraries).
+
+#include "RenderedImage.h"
+
+#include <QByteArray>
+#include <QString>
+
+#include <optional>
+
+namespace strata::render {
+
+// The metadata key of the project JSON in PNG (a text chunk) and EXR (a string attribute) exports.
+inline constexpr const char* kProjectMetadataKey = "strata:project";
+
+struct ImageWriteOptions {
+    int bitDepth = 0; // PNG and TIFF: 8 or 16; EXR: 16 (half) or 32 (float); JPEG: 8; 0 = the format's default
+};
+
+// "png", "jpg", "tif", "exr" from the file name; nullopt for anything else.
+std::optional<QString> imageFormatForPath(const QString& path);
+
+// PNG/JPEG/TIFF get the display-referred pixels (the view transform applied), EXR the scene-linear ones.
+// PNG and EXR carry projectJson. The file appears whole or not at all. nullopt on success, else a
+// message that names the file.
+std::optional<QString> writeImage(const QString& path, const RenderedImage& image, const ImageWriteOptions& options,
+                                  const QByteArray& projectJson);
+
+// The project JSON a Strata PNG or EXR carries; nullopt with `error` set when the file has none or
+// cannot be read.
+std::optional<QByteArray> readProjectFromImage(const QString& path, QString& error);
+
+} // namespace strata::render

@@ -1,0 +1,90 @@
+#include "OffscreenRender.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace strata::render {
+namespace {
+
+// A display-referred RGBA16 target for present().
+struct DisplayTarget {
+    GLuint framebuffer = 0, texture = 0;
+    DisplayTarget(int w, int h)
+    {
+        glGenTextures(1, &texture);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA16, w, h);
+        glGenFramebuffers(1, &framebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+    }
+    ~DisplayTarget()
+    {
+        glDeleteFramebuffers(1, &framebuffer);
+        glDeleteTextures(1, &texture);
+    }
+};
+
+// Copies a bottom-up tile into the top-down image.
+void place(const std::vector<uint16_t>& tile, int tw, int th, int tx, int ty, int width, int height,
+           std::vector<uint16_t>& image)
+{
+    for (int row = 0; row < th; ++row) {
+        const int imageRow = height - 1 - (ty + row);
+        std::memcpy(&image[(size_t(imageRow) * size_t(width) + size_t(tx)) * 4], &tile[size_t(row) * size_t(tw) * 4],
+                    size_t(tw) * 4 * sizeof(uint16_t));
+    }
+}
+
+} // namespace
+
+std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
+                        int maxTile)
+{
+    if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
+        return "image size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. " +
+               std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide);
+    GLint maxRenderbuffer = 0, maxViewport[2] = {0, 0};
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
+    const int tileSide = std::max(16, std::min({maxTile, int(maxRenderbuffer), int(maxViewport[0]), int(maxViewport[1])}));
+
+    MeshPreviewRenderer renderer;
+    if (!renderer.initialize()) return renderer.error();
+    renderer.upload(mesh);
+    out.width = width;
+    out.height = height;
+    out.sceneLinear.assign(size_t(width) * size_t(height) * 4, 0);
+    out.display.assign(size_t(width) * size_t(height) * 4, 0);
+    std::vector<uint16_t> tilePixels;
+    for (int ty = 0; ty < height; ty += tileSide) {
+        for (int tx = 0; tx < width; tx += tileSide) {
+            const int tw = std::min(tileSide, width - tx), th = std::min(tileSide, height - ty);
+            PreviewFrame f;
+            f.camera = project.camera;
+            f.light = project.light;
+            f.debug = project.view.debug;
+            f.width = width;
+            f.height = height;
+            f.tile = {tx, ty, tw, th};
+            renderer.renderScene(f);
+            tilePixels.resize(size_t(tw) * size_t(th) * 4);
+            renderer.readScene(tilePixels.data());
+            place(tilePixels, tw, th, tx, ty, width, height, out.sceneLinear);
+
+            DisplayTarget target(tw, th);
+            renderer.present(target.framebuffer, project.colour);
+            glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+            glPixelStorei(GL_PACK_ALIGNMENT, 1);
+            glReadPixels(0, 0, tw, th, GL_RGBA, GL_UNSIGNED_SHORT, tilePixels.data());
+            place(tilePixels, tw, th, tx, ty, width, height, out.display);
+        }
+    }
+    renderer.release();
+    if (const GLenum e = glGetError(); e != GL_NO_ERROR)
+        return "OpenGL error " + std::to_string(e) + " while rendering " + std::to_string(width) + "x" +
+               std::to_string(height);
+    return {};
+}
+
+} // namespace strata::render

@@ -1,0 +1,18 @@
+#pragma once
+// Renders a terrain mesh at any size into memory, with the GL context current on this thread (headless
+// EGL for `strata render`). Images larger than the driver's limits are drawn in tiles that join exactly.
+
+#include "Mesh.h"
+#include "MeshPreviewRenderer.h"
+#include "Project.h"
+#include "RenderedImage.h"
+
+#include <string>
+
+namespace strata::render {
+
+// An empty string on success, otherwise what went wrong.
+std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
+                        int maxTile = 4096);
+
+} // namespace strata::render
