@@ -34,6 +34,13 @@ target_link_libraries(strata_offscreen_tests PRIVATE strata_image PkgConfig::OII
 target_compile_definitions(strata_offscreen_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(strata_offscreen_tests DISCOVERY_TIMEOUT 60)
 
+# Golden renders of the bundled projects (tests/goldens), headless.
+add_executable(strata_golden_tests render/GoldenRenderTest.cpp render/GoldenImage.cpp)
+target_include_directories(strata_golden_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
+target_link_libraries(strata_golden_tests PRIVATE strata_render PkgConfig::OIIO GTest::gtest GTest::gtest_main)
+target_compile_definitions(strata_golden_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(strata_golden_tests DISCOVERY_TIMEOUT 60)
+
 # The strata binary run as a user runs it (no DISPLAY).
 add_executable(strata_cli_tests cli/CliTest.cpp)
 target_link_libraries(strata_cli_tests PRIVATE Qt6::Core GTest::gtest GTest::gtest_main)
