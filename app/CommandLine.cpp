@@ -1,5 +1,6 @@
 #include "CommandLine.h"
 
+#include "ColourConfig.h"
 #include "HeadlessGlContext.h"
 #include "ImageFile.h"
 #include "MeshExport.h"
@@ -172,13 +173,16 @@ std::optional<std::pair<int, int>> parseSize(const QString& text, QString& error
 {
     const QStringList parts = text.toLower().split(QLatin1Char('x'));
     bool okW = false, okH = false;
-    const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0, h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
+    const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0,
+              h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
     if (!okW || !okH) {
         error = QStringLiteral("--size: expected WIDTHxHEIGHT such as 1920x1080, got '%1'").arg(text);
         return std::nullopt;
     }
     if (w < 1 || h < 1 || w > render::kMaxImageSide || h > render::kMaxImageSide) {
-        error = QStringLiteral("--size %1: each side must be from 1 to %2 pixels").arg(text).arg(render::kMaxImageSide);
+        error = QStringLiteral("--size %1: each side must be from 1 to %2 pixels")
+                    .arg(text)
+                    .arg(render::kMaxImageSide);
         return std::nullopt;
     }
     return std::pair{w, h};
@@ -189,7 +193,8 @@ int renderCommand(const Options& o)
     if (o.output.isEmpty())
         return usage(QStringLiteral("render: where to? (strata render PROJECT -o IMAGE.png|.jpg|.tif|.exr)"));
     if (!render::imageFormatForPath(o.output))
-        return usage(QStringLiteral("render: %1: unknown image format (use .png, .jpg, .tif or .exr)").arg(o.output));
+        return usage(
+            QStringLiteral("render: %1: unknown image format (use .png, .jpg, .tif or .exr)").arg(o.output));
     QString error;
     const auto size = parseSize(o.size, error);
     if (!size) return usage(error);
@@ -211,11 +216,17 @@ int renderCommand(const Options& o)
         err() << "strata: render: " << QString::fromStdString(gl.error()) << "\n";
         return kExitInvalid;
     }
+    std::string colourWarning;
+    const auto colour = render::ColourConfig::load(colourWarning);
+    if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
     render::RenderedImage image;
-    if (const std::string e = render::renderImage(*p, mesh, size->first, size->second, image); !e.empty()) {
+    if (const std::string e =
+            render::renderImage(*p, mesh, size->first, size->second, image, 4096, colour, &colourWarning);
+        !e.empty()) {
         err() << "strata: render: " << QString::fromStdString(e) << "\n";
         return kExitInvalid;
     }
+    if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
     const QString imageDir = QFileInfo(o.output).absolutePath();
     if (auto e = render::writeImage(o.output, image, {o.bitDepth}, projectToBytes(*p, imageDir))) {
         err() << "strata: " << *e << "\n";
@@ -288,7 +299,8 @@ int runCommandLine(const QStringList& args)
         out() << "strata " STRATA_VERSION "\n";
         return 0;
     }
-    if (first != QLatin1String("validate") && first != QLatin1String("mesh") && first != QLatin1String("render")) {
+    if (first != QLatin1String("validate") && first != QLatin1String("mesh") &&
+        first != QLatin1String("render")) {
         if (first.startsWith(QLatin1Char('-')))
             return usage(QStringLiteral("unknown option '%1'").arg(first));
         return usage(

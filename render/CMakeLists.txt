@@ -1,14 +1,18 @@
 # strata_render: OpenGL 4.3 core renderers that draw into whatever context is current and a framebuffer
 # they are given. GL through libepoxy; no Qt GUI or widget headers (it must run headless through EGL).
 add_library(strata_render STATIC
+  ColourConfig.cpp
   HeadlessGlContext.cpp
   MeshPreviewRenderer.cpp
+  OcioDisplayPass.cpp
   OffscreenRender.cpp
   ShaderProgram.cpp
 )
 target_include_directories(strata_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_render PUBLIC strata_core strata_shaders PkgConfig::EPOXY PkgConfig::EGL
-  PRIVATE strata_warnings)
+# Debian's OpenColorIO 2.1 CMake package is broken: pkg-config (DESIGN.md).
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET GLOBAL OpenColorIO)
+target_link_libraries(strata_render PUBLIC strata_core strata_shaders strata_resources PkgConfig::EPOXY PkgConfig::EGL
+  PRIVATE PkgConfig::OCIO strata_warnings)
 
 # Image files through OpenImageIO, apart from strata_render so that binaries which write no images do not
 # load OpenImageIO (DESIGN.md: ~0.4 s of start-up). Debian's OIIO CMake package is broken: pkg-config.

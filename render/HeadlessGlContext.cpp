@@ -19,7 +19,8 @@ HeadlessGlContext::~HeadlessGlContext()
 bool HeadlessGlContext::create()
 {
     // Through epoxy, the EXT entry point: epoxy refuses eglGetPlatformDisplay before it knows EGL is 1.5.
-    EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLDisplay display =
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display == EGL_NO_DISPLAY) {
         error_ = "no surfaceless EGL display (Mesa's EGL_MESA_platform_surfaceless is needed for headless "
                  "rendering; install libegl-mesa0)";

@@ -12,7 +12,10 @@
 namespace strata::render {
 namespace {
 
-QString qs(const std::string& s) { return QString::fromStdString(s); }
+QString qs(const std::string& s)
+{
+    return QString::fromStdString(s);
+}
 
 } // namespace
 
@@ -26,8 +29,8 @@ std::optional<QString> imageFormatForPath(const QString& path)
     return std::nullopt;
 }
 
-std::optional<QString> writeImage(const QString& path, const RenderedImage& image, const ImageWriteOptions& options,
-                                  const QByteArray& projectJson)
+std::optional<QString> writeImage(const QString& path, const RenderedImage& image,
+                                  const ImageWriteOptions& options, const QByteArray& projectJson)
 {
     const auto format = imageFormatForPath(path);
     if (!format)
@@ -36,10 +39,12 @@ std::optional<QString> writeImage(const QString& path, const RenderedImage& imag
     const bool exr = *format == QLatin1String("exr");
     int depth = options.bitDepth;
     if (depth == 0) depth = exr ? 16 : 8;
-    const std::set<int> allowed = exr ? std::set<int>{16, 32}
-                                      : (*format == QLatin1String("jpg") ? std::set<int>{8} : std::set<int>{8, 16});
+    const std::set<int> allowed =
+        exr ? std::set<int>{16, 32}
+            : (*format == QLatin1String("jpg") ? std::set<int>{8} : std::set<int>{8, 16});
     if (!allowed.count(depth))
-        return QStringLiteral("%1: %2-bit is not available for .%3 (PNG/TIFF: 8 or 16, JPEG: 8, EXR: 16 or 32)")
+        return QStringLiteral(
+                   "%1: %2-bit is not available for .%3 (PNG/TIFF: 8 or 16, JPEG: 8, EXR: 16 or 32)")
             .arg(path)
             .arg(depth)
             .arg(*format);
@@ -56,8 +61,8 @@ std::optional<QString> writeImage(const QString& path, const RenderedImage& imag
     // Write next to the target under a temporary name with the same extension, then rename: a failed or
     // interrupted export never leaves a half file where the image should be.
     const QFileInfo info(path);
-    const QString temporary = info.absoluteDir().filePath(QStringLiteral(".%1.strata-partial.%2")
-                                                               .arg(info.completeBaseName(), info.suffix()));
+    const QString temporary = info.absoluteDir().filePath(
+        QStringLiteral(".%1.strata-partial.%2").arg(info.completeBaseName(), info.suffix()));
     auto out = OIIO::ImageOutput::create(temporary.toStdString());
     if (!out) return QStringLiteral("%1: %2").arg(path, qs(OIIO::geterror()));
     if (!out->open(temporary.toStdString(), spec)) {
@@ -99,7 +104,8 @@ std::optional<QByteArray> readProjectFromImage(const QString& path, QString& err
     const std::string json = in->spec().get_string_attribute(kProjectMetadataKey);
     in->close();
     if (json.empty()) {
-        error = QStringLiteral("%1: this image carries no Strata project (only images exported by Strata do)").arg(path);
+        error = QStringLiteral("%1: this image carries no Strata project (only images exported by Strata do)")
+                    .arg(path);
         return std::nullopt;
     }
     return QByteArray(json.data(), qsizetype(json.size()));

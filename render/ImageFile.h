@@ -16,7 +16,8 @@ namespace strata::render {
 inline constexpr const char* kProjectMetadataKey = "strata:project";
 
 struct ImageWriteOptions {
-    int bitDepth = 0; // PNG and TIFF: 8 or 16; EXR: 16 (half) or 32 (float); JPEG: 8; 0 = the format's default
+    int bitDepth =
+        0; // PNG and TIFF: 8 or 16; EXR: 16 (half) or 32 (float); JPEG: 8; 0 = the format's default
 };
 
 // "png", "jpg", "tif", "exr" from the file name; nullopt for anything else.
@@ -25,8 +26,8 @@ std::optional<QString> imageFormatForPath(const QString& path);
 // PNG/JPEG/TIFF get the display-referred pixels (the view transform applied), EXR the scene-linear ones.
 // PNG and EXR carry projectJson. The file appears whole or not at all. nullopt on success, else a
 // message that names the file.
-std::optional<QString> writeImage(const QString& path, const RenderedImage& image, const ImageWriteOptions& options,
-                                  const QByteArray& projectJson);
+std::optional<QString> writeImage(const QString& path, const RenderedImage& image,
+                                  const ImageWriteOptions& options, const QByteArray& projectJson);
 
 // The project JSON a Strata PNG or EXR carries; nullopt with `error` set when the file has none or
 // cannot be read.

@@ -19,10 +19,10 @@ bool MeshPreviewRenderer::initialize()
     error_.clear();
     const int version = epoxy_gl_version();
     if (version < kRequiredMajor * 10 + kRequiredMinor) {
-        error_ = "Strata needs OpenGL " + std::to_string(kRequiredMajor) + "." + std::to_string(kRequiredMinor) +
-                 " core; this context is OpenGL " + std::to_string(version / 10) + "." +
-                 std::to_string(version % 10) + " (" + reinterpret_cast<const char*>(glGetString(GL_RENDERER)) +
-                 ")";
+        error_ = "Strata needs OpenGL " + std::to_string(kRequiredMajor) + "." +
+                 std::to_string(kRequiredMinor) + " core; this context is OpenGL " +
+                 std::to_string(version / 10) + "." + std::to_string(version % 10) + " (" +
+                 reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + ")";
         return false;
     }
     for (auto [program, vs, fs] : {std::tuple{&meshProgram_, "mesh_preview.vert", "mesh_preview.frag"},
@@ -65,8 +65,8 @@ void MeshPreviewRenderer::upload(const Mesh& mesh)
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(),
                  GL_STATIC_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)), mesh.indices.data(),
-                 GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
     indexCount_ = mesh.indices.size();
 }
 
@@ -110,7 +110,8 @@ void MeshPreviewRenderer::renderScene(const PreviewFrame& f)
 
     // The tile's part of the whole image in NDC; the projection is scaled and shifted so it fills the tile.
     const glm::vec2 lo = glm::vec2(tile.x, tile.y) / glm::vec2(f.width, f.height) * 2.0f - 1.0f;
-    const glm::vec2 hi = glm::vec2(tile.x + tile.z, tile.y + tile.w) / glm::vec2(f.width, f.height) * 2.0f - 1.0f;
+    const glm::vec2 hi =
+        glm::vec2(tile.x + tile.z, tile.y + tile.w) / glm::vec2(f.width, f.height) * 2.0f - 1.0f;
     glDisable(GL_DEPTH_TEST);
     glUseProgram(backgroundProgram_.id());
     glUniform4f(backgroundProgram_.uniform("u_ndcRect"), lo.x, lo.y, hi.x, hi.y);
@@ -153,8 +154,23 @@ void MeshPreviewRenderer::renderScene(const PreviewFrame& f)
     glBlitFramebuffer(0, 0, tile.z, tile.w, 0, 0, tile.z, tile.w, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
+void MeshPreviewRenderer::setColourConfig(std::shared_ptr<const ColourConfig> config)
+{
+    colourConfig_ = std::move(config);
+    ocioPass_.release();
+}
+
 void MeshPreviewRenderer::present(GLuint framebuffer, const ColourSettings& colour)
 {
+    if (colourConfig_) {
+        const std::string display = colour.display.toStdString(), view = colour.view.toStdString();
+        const std::string key = colourConfig_->source() + "|" + display + "|" + view;
+        if (ocioPass_.key() != key && colourError_.find(key) == std::string::npos) {
+            colourError_.clear();
+            if (!ocioPass_.build(*colourConfig_, display, view))
+                colourError_ = ocioPass_.error() + " [" + key + "]; showing the built-in sRGB curve instead";
+        }
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, sceneSize_.x, sceneSize_.y);
     glDisable(GL_DEPTH_TEST);
@@ -163,6 +179,10 @@ void MeshPreviewRenderer::present(GLuint framebuffer, const ColourSettings& colo
         // A visible failure, never a black image: magenta.
         glClearColor(0.8f, 0.0f, 0.8f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
+        return;
+    }
+    if (ocioPass_.valid()) {
+        ocioPass_.draw(sceneTexture_, colour.exposure, lastDebug_ != DebugView::Shaded, emptyVao_);
         return;
     }
     glUseProgram(displayProgram_.id());
@@ -200,6 +220,7 @@ void MeshPreviewRenderer::release()
     meshProgram_.release();
     backgroundProgram_.release();
     displayProgram_.release();
+    ocioPass_.release();
     releaseTargets();
     if (vertexBuffer_) glDeleteBuffers(1, &vertexBuffer_);
     if (indexBuffer_) glDeleteBuffers(1, &indexBuffer_);

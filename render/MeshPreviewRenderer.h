@@ -5,7 +5,9 @@
 //   present()      the view transform from that target into the framebuffer the caller gives.
 // The foundation's renderer; the GPU terrain renderer replaces its scene step.
 
+#include "ColourConfig.h"
 #include "Mesh.h"
+#include "OcioDisplayPass.h"
 #include "ProjectSettings.h"
 #include "ShaderProgram.h"
 
@@ -20,7 +22,7 @@ struct PreviewFrame {
     CameraSettings camera;
     LightSettings light;
     DebugView debug = DebugView::Shaded;
-    int width = 1;  // the whole image
+    int width = 1; // the whole image
     int height = 1;
     // The part of the whole image this frame draws (x, y, width, height in pixels, y up), for renders
     // larger than the GL limits; the whole image by default (a zero width).
@@ -35,9 +37,14 @@ public:
     bool initialize();
     void upload(const Mesh& mesh);
     void renderScene(const PreviewFrame& frame);
-    // The view transform (exposure, filmic curve, sRGB; pass-through for debug views) of the last scene
-    // into `framebuffer`, at its origin, the tile's size.
+    // The OCIO config whose display/view transforms present() applies; without one (or when the
+    // project's display/view is not in it) a built-in filmic sRGB curve stands in, and colourError() says
+    // why.
+    void setColourConfig(std::shared_ptr<const ColourConfig> config);
+    // The view transform (exposure, then the OCIO display/view; pass-through for debug views) of the last
+    // scene into `framebuffer`, at its origin, the tile's size.
     void present(GLuint framebuffer, const ColourSettings& colour);
+    const std::string& colourError() const { return colourError_; }
     // The last scene's scene-linear pixels, RGBA half floats, rows bottom-up.
     void readScene(uint16_t* rgbaHalf);
     // Frees every GL object; call with the same context current (QOpenGLWidget::aboutToBeDestroyed).
@@ -57,7 +64,10 @@ private:
 
     ShaderProgram meshProgram_;
     ShaderProgram backgroundProgram_;
-    ShaderProgram displayProgram_;
+    ShaderProgram displayProgram_; // the built-in fallback
+    std::shared_ptr<const ColourConfig> colourConfig_;
+    OcioDisplayPass ocioPass_;
+    std::string colourError_;
     GLuint vao_ = 0, vertexBuffer_ = 0, indexBuffer_ = 0, emptyVao_ = 0;
     GLuint msFramebuffer_ = 0, msColour_ = 0, msDepth_ = 0; // multisampled scene
     GLuint framebuffer_ = 0, sceneTexture_ = 0;             // resolved scene

@@ -31,15 +31,15 @@ void place(const std::vector<uint16_t>& tile, int tw, int th, int tx, int ty, in
 {
     for (int row = 0; row < th; ++row) {
         const int imageRow = height - 1 - (ty + row);
-        std::memcpy(&image[(size_t(imageRow) * size_t(width) + size_t(tx)) * 4], &tile[size_t(row) * size_t(tw) * 4],
-                    size_t(tw) * 4 * sizeof(uint16_t));
+        std::memcpy(&image[(size_t(imageRow) * size_t(width) + size_t(tx)) * 4],
+                    &tile[size_t(row) * size_t(tw) * 4], size_t(tw) * 4 * sizeof(uint16_t));
     }
 }
 
 } // namespace
 
 std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
-                        int maxTile)
+                        int maxTile, std::shared_ptr<const ColourConfig> colour, std::string* warning)
 {
     if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
         return "image size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. " +
@@ -47,11 +47,13 @@ std::string renderImage(const Project& project, const Mesh& mesh, int width, int
     GLint maxRenderbuffer = 0, maxViewport[2] = {0, 0};
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
-    const int tileSide = std::max(16, std::min({maxTile, int(maxRenderbuffer), int(maxViewport[0]), int(maxViewport[1])}));
+    const int tileSide =
+        std::max(16, std::min({maxTile, int(maxRenderbuffer), int(maxViewport[0]), int(maxViewport[1])}));
 
     MeshPreviewRenderer renderer;
     if (!renderer.initialize()) return renderer.error();
     renderer.upload(mesh);
+    renderer.setColourConfig(std::move(colour));
     out.width = width;
     out.height = height;
     out.sceneLinear.assign(size_t(width) * size_t(height) * 4, 0);
@@ -80,6 +82,7 @@ std::string renderImage(const Project& project, const Mesh& mesh, int width, int
             place(tilePixels, tw, th, tx, ty, width, height, out.display);
         }
     }
+    if (warning) *warning = renderer.colourError();
     renderer.release();
     if (const GLenum e = glGetError(); e != GL_NO_ERROR)
         return "OpenGL error " + std::to_string(e) + " while rendering " + std::to_string(width) + "x" +

@@ -11,8 +11,10 @@
 
 namespace strata::render {
 
-// An empty string on success, otherwise what went wrong.
+// An empty string on success, otherwise what went wrong. `colour` gives the display/view transforms
+// (nullptr: the built-in sRGB curve); a project display/view the config lacks is reported in `warning`.
 std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
-                        int maxTile = 4096);
+                        int maxTile = 4096, std::shared_ptr<const ColourConfig> colour = nullptr,
+                        std::string* warning = nullptr);
 
 } // namespace strata::render

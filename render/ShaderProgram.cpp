@@ -114,11 +114,18 @@ void ShaderProgram::release()
 
 bool ShaderProgram::build(const std::string& vertexName, const std::string& fragmentName)
 {
+    error_.clear();
+    const ShaderSource fs = loadShaderSource(fragmentName, error_);
+    if (!error_.empty()) return false;
+    return build(vertexName, fs, fragmentName);
+}
+
+bool ShaderProgram::build(const std::string& vertexName, const ShaderSource& fs,
+                          const std::string& fragmentName)
+{
     release();
     error_.clear();
     const ShaderSource vs = loadShaderSource(vertexName, error_);
-    if (!error_.empty()) return false;
-    const ShaderSource fs = loadShaderSource(fragmentName, error_);
     if (!error_.empty()) return false;
     const GLuint v = compile(GL_VERTEX_SHADER, vs, vertexName, error_);
     if (!v) return false;

@@ -30,6 +30,8 @@ public:
 
     // Builds from a vertex and a fragment shader name; false with error() set on failure.
     bool build(const std::string& vertexName, const std::string& fragmentName);
+    // The same with a fragment source made at run time (named for messages), e.g. with OCIO's GLSL.
+    bool build(const std::string& vertexName, const ShaderSource& fragment, const std::string& fragmentName);
     void release();
 
     GLuint id() const { return program_; }

@@ -11,6 +11,7 @@ qt_add_resources(strata_shaders "shaders"
     density.glsl
     density_uniforms.glsl
     display.frag
+    display_ocio.frag
     fullscreen.vert
     mesh_preview.frag
     mesh_preview.vert

@@ -50,6 +50,8 @@ MainWindow::MainWindow(QWidget* parent)
             });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
     connect(viewport_, &TerrainViewport::glFailed, this, &MainWindow::showGlFailure);
+    connect(viewport_, &TerrainViewport::colourProblem, this,
+            [this](const QString& message) { statusBar()->showMessage(tr("Colour: %1").arg(message)); });
     connect(viewport_, &TerrainViewport::cameraChanged, this,
             [this](const CameraSettings& c) { project_.camera = c; });
     createMenus();
@@ -144,7 +146,8 @@ bool MainWindow::openProject(const QString& path)
     for (const Diagnostic& w : r.warnings)
         statusBar()->showMessage(tr("Warning: %1").arg(w.toString()), 8000);
     if (fromImage)
-        statusBar()->showMessage(tr("Opened the project stored in the image %1").arg(QFileInfo(path).fileName()));
+        statusBar()->showMessage(
+            tr("Opened the project stored in the image %1").arg(QFileInfo(path).fileName()));
     rebuilder_->request(project_);
     return true;
 }

@@ -24,9 +24,10 @@ int runStudio(int& argc, char** argv, const QString& projectPath)
     // Without a display Qt's xcb platform aborts; say what to do instead.
     if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
         qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-        std::fprintf(stderr, "strata: the studio needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set.\n"
-                             "  Headless work: strata validate|mesh PROJECT ... (strata --help)\n"
-                             "  A virtual display: xvfb-run -a strata %s\n",
+        std::fprintf(stderr,
+                     "strata: the studio needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set.\n"
+                     "  Headless work: strata validate|mesh PROJECT ... (strata --help)\n"
+                     "  A virtual display: xvfb-run -a strata %s\n",
                      projectPath.toLocal8Bit().constData());
         return 1;
     }

@@ -52,6 +52,9 @@ void TerrainViewport::initializeGL()
         Q_EMIT glFailed(glError_);
         return;
     }
+    std::string warning;
+    renderer_->setColourConfig(render::ColourConfig::load(warning));
+    if (!warning.empty()) Q_EMIT colourProblem(QString::fromStdString(warning));
     glReady_ = true;
     meshDirty_ = mesh_ != nullptr;
 }
@@ -78,6 +81,11 @@ void TerrainViewport::paintGL()
     f.height = int(height() * dpr);
     renderer_->renderScene(f);
     renderer_->present(defaultFramebufferObject(), colour_);
+    const QString colourError = QString::fromStdString(renderer_->colourError());
+    if (colourError != lastColourError_) {
+        lastColourError_ = colourError;
+        if (!colourError.isEmpty()) Q_EMIT colourProblem(colourError);
+    }
 }
 
 void TerrainViewport::setMesh(std::shared_ptr<const Mesh> mesh)

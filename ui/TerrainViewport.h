@@ -40,6 +40,8 @@ public:
 Q_SIGNALS:
     void cameraChanged(const strata::CameraSettings& camera);
     void glFailed(const QString& message);
+    // The colour config or the project's display/view could not be used (a fallback is shown).
+    void colourProblem(const QString& message);
 
 protected:
     void initializeGL() override;
@@ -58,6 +60,7 @@ private:
     bool meshDirty_ = false;
     bool glReady_ = false;
     QString glError_;
+    QString lastColourError_;
     CameraSettings camera_;
     LightSettings light_;
     ColourSettings colour_;

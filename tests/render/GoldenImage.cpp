@@ -23,7 +23,8 @@ OIIO::ImageBuf toBuffer(const render::RenderedImage& image)
 std::string compareWithGolden(const render::RenderedImage& image, const std::string& name,
                               const GoldenTolerance& tolerance)
 {
-    const std::filesystem::path golden = std::filesystem::path(STRATA_SOURCE_DIR) / "tests/goldens" / (name + ".png");
+    const std::filesystem::path golden =
+        std::filesystem::path(STRATA_SOURCE_DIR) / "tests/goldens" / (name + ".png");
     const OIIO::ImageBuf actual = toBuffer(image);
     if (!std::filesystem::exists(golden)) {
         std::filesystem::create_directories(golden.parent_path());
@@ -40,8 +41,8 @@ std::string compareWithGolden(const render::RenderedImage& image, const std::str
           << image.width << "x" << image.height << " (saved as " << saved.string() << ")";
         return s.str();
     }
-    const OIIO::ImageBufAlgo::CompareResults r =
-        OIIO::ImageBufAlgo::compare(actual, expected, float(tolerance.failThreshold), float(tolerance.failThreshold));
+    const OIIO::ImageBufAlgo::CompareResults r = OIIO::ImageBufAlgo::compare(
+        actual, expected, float(tolerance.failThreshold), float(tolerance.failThreshold));
     const double samples = double(image.width) * double(image.height) * 4.0;
     // OIIO sets `error` when samples fail as well; only an error with nothing failing is a real one.
     if (r.error && r.nfail == 0) return "comparison failed: " + OIIO::geterror();
@@ -52,9 +53,9 @@ std::string compareWithGolden(const render::RenderedImage& image, const std::str
     const bool written = actual.write(saved.string());
     std::ostringstream s;
     if (!written) s << "(could not save the output: " << actual.geterror() << ") ";
-    s << name << ": " << r.nfail << " of " << samples << " samples differ by more than " << tolerance.failThreshold
-      << " (max " << r.maxerror << " at " << r.maxx << "," << r.maxy << "; mean " << r.meanerror
-      << "); output saved as " << saved.string() << " beside the golden";
+    s << name << ": " << r.nfail << " of " << samples << " samples differ by more than "
+      << tolerance.failThreshold << " (max " << r.maxerror << " at " << r.maxx << "," << r.maxy << "; mean "
+      << r.meanerror << "); output saved as " << saved.string() << " beside the golden";
     return s.str();
 }
 

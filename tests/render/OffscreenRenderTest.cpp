@@ -1,8 +1,8 @@
 // Headless rendering through surfaceless EGL (no DISPLAY) and image files through OpenImageIO.
 
+#include "OffscreenRender.h"
 #include "HeadlessGlContext.h"
 #include "ImageFile.h"
-#include "OffscreenRender.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
 
@@ -24,7 +24,8 @@ protected:
         unsetenv("DISPLAY"); // headless for real: EGL must not need an X server
         context = new HeadlessGlContext;
         ASSERT_TRUE(context->create()) << context->error();
-        const ProjectLoad r = loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json"));
+        const ProjectLoad r =
+            loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json"));
         ASSERT_TRUE(r.ok());
         project = new Project(*r.project);
         mesh = new Mesh;
@@ -41,7 +42,10 @@ protected:
     static inline Mesh* mesh = nullptr;
 };
 
-uint16_t at(const std::vector<uint16_t>& rgba, int w, int x, int y, int c) { return rgba[(size_t(y) * size_t(w) + size_t(x)) * 4 + size_t(c)]; }
+uint16_t at(const std::vector<uint16_t>& rgba, int w, int x, int y, int c)
+{
+    return rgba[(size_t(y) * size_t(w) + size_t(x)) * 4 + size_t(c)];
+}
 
 TEST_F(OffscreenRender, DrawsTheTerrainOverTheSky)
 {
@@ -90,7 +94,8 @@ TEST_F(OffscreenRender, PngAndExrCarryTheProjectAndOpenAgain)
         const ProjectLoad r = parseProject(*back, dir.path());
         ASSERT_TRUE(r.ok()) << name;
         EXPECT_EQ(*r.project, *project) << name;
-        EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral(".shot.strata-partial.%1").arg(QLatin1String(name + 5)))));
+        EXPECT_FALSE(QFile::exists(
+            dir.filePath(QStringLiteral(".shot.strata-partial.%1").arg(QLatin1String(name + 5)))));
     }
     // The EXR holds the scene-linear values, as half floats.
     auto in = OIIO::ImageInput::open(dir.filePath("shot.exr").toStdString());
@@ -115,7 +120,8 @@ TEST_F(OffscreenRender, BadImageRequestsGetClearMessages)
     RenderedImage img;
     ASSERT_EQ(renderImage(*project, *mesh, 8, 8, img), "");
     EXPECT_TRUE(writeImage(dir.filePath("x.bmp"), img, {}, {})->contains("unknown image format '.bmp'"));
-    EXPECT_TRUE(writeImage(dir.filePath("x.jpg"), img, {16}, {})->contains("16-bit is not available for .jpg"));
+    EXPECT_TRUE(
+        writeImage(dir.filePath("x.jpg"), img, {16}, {})->contains("16-bit is not available for .jpg"));
     const QString nowhere = dir.filePath("no/such/dir/x.png");
     const auto e = writeImage(nowhere, img, {}, {});
     ASSERT_TRUE(e.has_value());

@@ -1,0 +1,86 @@
+#include "ColourConfig.h"
+
+#include <OpenColorIO/OpenColorIO.h>
+
+#include <QFile>
+
+#include <cstdlib>
+#include <sstream>
+
+namespace OCIO = OCIO_NAMESPACE;
+
+namespace strata::render {
+
+std::shared_ptr<const ColourConfig> ColourConfig::bundled()
+{
+    static const std::shared_ptr<const ColourConfig> config = [] {
+        QFile f(QStringLiteral(":/ocio/config.ocio"));
+        f.open(QIODevice::ReadOnly);
+        std::istringstream text(f.readAll().toStdString());
+        auto c = std::make_shared<ColourConfig>();
+        c->config_ = OCIO::Config::CreateFromStream(text); // ours: a failure here is a build defect
+        c->source_ = "bundled";
+        return std::shared_ptr<const ColourConfig>(c);
+    }();
+    return config;
+}
+
+std::shared_ptr<const ColourConfig> ColourConfig::fromFile(const std::string& path, std::string& error)
+{
+    try {
+        auto c = std::make_shared<ColourConfig>();
+        c->config_ = OCIO::Config::CreateFromFile(path.c_str());
+        c->config_->validate();
+        c->source_ = path;
+        return c;
+    } catch (const std::exception& e) {
+        error = "OCIO config " + path + ": " + e.what();
+        return nullptr;
+    }
+}
+
+std::shared_ptr<const ColourConfig> ColourConfig::load(std::string& warning)
+{
+    const char* env = std::getenv("OCIO");
+    if (env && *env) {
+        std::string error;
+        if (auto c = fromFile(env, error)) return c;
+        warning = error + " (from $OCIO); using the bundled config instead";
+    }
+    return bundled();
+}
+
+std::vector<std::string> ColourConfig::displays() const
+{
+    std::vector<std::string> out;
+    for (int i = 0; i < config_->getNumDisplays(); ++i) out.emplace_back(config_->getDisplay(i));
+    return out;
+}
+
+std::vector<std::string> ColourConfig::views(const std::string& display) const
+{
+    std::vector<std::string> out;
+    for (int i = 0; i < config_->getNumViews(display.c_str()); ++i)
+        out.emplace_back(config_->getView(display.c_str(), i));
+    return out;
+}
+
+bool ColourConfig::applyCpu(const std::string& display, const std::string& view, float* rgba, size_t pixels,
+                            std::string& error) const
+{
+    try {
+        auto t = OCIO::DisplayViewTransform::Create();
+        t->setSrc(OCIO::ROLE_SCENE_LINEAR);
+        t->setDisplay(display.c_str());
+        t->setView(view.c_str());
+        auto cpu = config_->getProcessor(t)->getDefaultCPUProcessor();
+        OCIO::PackedImageDesc image(rgba, long(pixels), 1, 4);
+        cpu->apply(image);
+        return true;
+    } catch (const std::exception& e) {
+        error = "display \"" + display + "\", view \"" + view + "\": " + e.what();
+        return false;
+    }
+}
+
+} // namespace strata::render

@@ -1,0 +1,41 @@
+#pragma once
+// The OpenColorIO configuration: $OCIO when it is set and loads, else the bundled resources/ocio/config.ocio.
+// OCIO's exceptions stop here: every function reports failure through its return value and a message.
+
+#include <OpenColorIO/OpenColorABI.h> // OCIO_NAMESPACE only, not the API
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace OCIO_NAMESPACE {
+class Config;
+}
+
+namespace strata::render {
+
+class ColourConfig {
+public:
+    // $OCIO if set (a broken one gives `warning` and the bundled config), else the bundled one.
+    static std::shared_ptr<const ColourConfig> load(std::string& warning);
+    // A config file; nullptr with `error` naming the file and OCIO's reason.
+    static std::shared_ptr<const ColourConfig> fromFile(const std::string& path, std::string& error);
+    static std::shared_ptr<const ColourConfig> bundled();
+
+    const std::string& source() const { return source_; } // a path, or "bundled"
+    std::vector<std::string> displays() const;
+    std::vector<std::string> views(const std::string& display) const;
+
+    // Applies the display/view transform from scene_linear to RGBA pixels on the CPU (the reference the
+    // GPU pass is tested against); false with `error` when the display or view does not exist.
+    bool applyCpu(const std::string& display, const std::string& view, float* rgba, size_t pixels,
+                  std::string& error) const;
+
+    std::shared_ptr<const OCIO_NAMESPACE::Config> config() const { return config_; }
+
+private:
+    std::shared_ptr<const OCIO_NAMESPACE::Config> config_;
+    std::string source_;
+};
+
+} // namespace strata::render

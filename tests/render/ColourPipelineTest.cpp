@@ -1,0 +1,149 @@
+// The OCIO display pass on the GPU against OCIO's CPU processor, on a ramp with values below 0 and
+// above 1 (after OCIO's own tests/gpu/GPUUnitTest.h), and the config's fallbacks.
+
+#include "ColourConfig.h"
+#include "HeadlessGlContext.h"
+#include "OcioDisplayPass.h"
+
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+namespace strata::render {
+namespace {
+
+constexpr int kRamp = 256;
+
+std::vector<float> ramp()
+{
+    std::vector<float> px(kRamp * 4);
+    for (int i = 0; i < kRamp; ++i) {
+        const float t = float(i) / float(kRamp - 1);
+        // Grey from -0.25 to 8, and coloured values crossing 0 and 1 in different channels.
+        px[size_t(i) * 4 + 0] = -0.25f + 8.25f * t * t;
+        px[size_t(i) * 4 + 1] = (i % 3 == 0) ? 1.5f * t : -0.25f + 8.25f * t * t;
+        px[size_t(i) * 4 + 2] = (i % 5 == 0) ? 0.5f - t : -0.25f + 8.25f * t * t;
+        px[size_t(i) * 4 + 3] = 1.0f;
+    }
+    return px;
+}
+
+// Runs the ramp through the GPU pass into a float target.
+std::vector<float> throughGpu(const ColourConfig& config, const std::string& view, std::string& error)
+{
+    const std::vector<float> input = ramp();
+    GLuint scene = 0, target = 0, fbo = 0, vao = 0;
+    glGenTextures(1, &scene);
+    glBindTexture(GL_TEXTURE_2D, scene);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kRamp, 1, 0, GL_RGBA, GL_FLOAT, input.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glGenTextures(1, &target);
+    glBindTexture(GL_TEXTURE_2D, target);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, kRamp, 1);
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target, 0);
+    glGenVertexArrays(1, &vao);
+    glViewport(0, 0, kRamp, 1);
+    OcioDisplayPass pass;
+    std::vector<float> out(kRamp * 4, 0.0f);
+    if (pass.build(config, "sRGB", view)) {
+        pass.draw(scene, 0.0f, false, vao);
+        glReadPixels(0, 0, kRamp, 1, GL_RGBA, GL_FLOAT, out.data());
+    }
+    error = pass.error();
+    pass.release();
+    glDeleteVertexArrays(1, &vao);
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteTextures(1, &target);
+    glDeleteTextures(1, &scene);
+    return out;
+}
+
+class ColourPipeline : public ::testing::Test {
+protected:
+    static void SetUpTestSuite()
+    {
+        unsetenv("DISPLAY");
+        context = new HeadlessGlContext;
+        ASSERT_TRUE(context->create()) << context->error();
+    }
+    static void TearDownTestSuite() { delete context; }
+    static inline HeadlessGlContext* context = nullptr;
+};
+
+TEST_F(ColourPipeline, BundledConfigHasTheDocumentedDisplaysAndViews)
+{
+    const auto c = ColourConfig::bundled();
+    EXPECT_EQ(c->displays(), std::vector<std::string>{"sRGB"});
+    EXPECT_EQ(c->views("sRGB"), (std::vector<std::string>{"sRGB", "ACES SDR-video", "Raw"}));
+}
+
+TEST_F(ColourPipeline, GpuPassMatchesTheCpuProcessor)
+{
+    const auto config = ColourConfig::bundled();
+    // Tolerances: the sRGB view is analytic on both sides (float rounding only); ACES' output transform
+    // has spline segments the GPU evaluates in single precision, and values far above 1.
+    const std::pair<const char*, float> views[] = {
+        {"sRGB", 1e-4f}, {"ACES SDR-video", 2e-3f}, {"Raw", 1e-6f}};
+    for (const auto& [view, tolerance] : views) {
+        std::string error;
+        const std::vector<float> gpu = throughGpu(*config, view, error);
+        ASSERT_TRUE(error.empty()) << error;
+        std::vector<float> cpu = ramp();
+        ASSERT_TRUE(config->applyCpu("sRGB", view, cpu.data(), kRamp, error)) << error;
+        float worst = 0.0f;
+        int at = 0;
+        for (size_t i = 0; i < cpu.size(); ++i) {
+            if (i % 4 == 3) continue;
+            const float d = std::abs(gpu[i] - cpu[i]) / std::max(1.0f, std::abs(cpu[i]));
+            if (d > worst) worst = d, at = int(i);
+        }
+        EXPECT_LT(worst, tolerance) << view << ": worst at " << at << " gpu " << gpu[size_t(at)] << " cpu "
+                                    << cpu[size_t(at)];
+    }
+}
+
+TEST_F(ColourPipeline, UnknownDisplaysAndViewsAreNamed)
+{
+    OcioDisplayPass pass;
+    EXPECT_FALSE(pass.build(*ColourConfig::bundled(), "sRGB", "Filmic"));
+    EXPECT_NE(pass.error().find("colour.view: no view \"Filmic\" on display \"sRGB\""), std::string::npos)
+        << pass.error();
+    EXPECT_NE(pass.error().find("views: sRGB, ACES SDR-video, Raw"), std::string::npos);
+    EXPECT_FALSE(pass.build(*ColourConfig::bundled(), "P3", "sRGB"));
+    EXPECT_NE(pass.error().find("colour.display: no display \"P3\""), std::string::npos);
+}
+
+TEST_F(ColourPipeline, ABrokenOcioVariableFallsBackToTheBundledConfig)
+{
+    QTemporaryDir dir;
+    const std::string broken = dir.filePath("broken.ocio").toStdString();
+    std::ofstream(broken) << "ocio_profile_version: 2\nroles: [this is not a mapping\n";
+    setenv("OCIO", broken.c_str(), 1);
+    std::string warning;
+    const auto c = ColourConfig::load(warning);
+    unsetenv("OCIO");
+    EXPECT_EQ(c->source(), "bundled");
+    EXPECT_NE(warning.find(broken), std::string::npos) << warning;
+    EXPECT_NE(warning.find("using the bundled config instead"), std::string::npos);
+
+    std::string error;
+    EXPECT_EQ(ColourConfig::fromFile(dir.filePath("missing.ocio").toStdString(), error), nullptr);
+    EXPECT_NE(error.find("missing.ocio"), std::string::npos);
+
+    // A valid $OCIO is used.
+    setenv("OCIO", STRATA_SOURCE_DIR "/resources/ocio/config.ocio", 1);
+    warning.clear();
+    EXPECT_EQ(ColourConfig::load(warning)->source(), STRATA_SOURCE_DIR "/resources/ocio/config.ocio");
+    unsetenv("OCIO");
+    EXPECT_TRUE(warning.empty());
+}
+
+} // namespace
+} // namespace strata::render
