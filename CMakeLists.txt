@@ -44,6 +44,7 @@ add_subdirectory(render)
 add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(resources)
+add_subdirectory(tools/texgen)
 
 if(STRATA_BUILD_TESTS)
   enable_testing()

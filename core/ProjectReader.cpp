@@ -254,6 +254,16 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
 
     // Cross-field checks too, so one run reports every problem (fields that failed kept their defaults).
     for (Diagnostic& d : validateProject(p)) result.errors.push_back(std::move(d));
+    // Missing images render as the placeholder: worth a warning that names the file, not a refusal.
+    for (size_t i = 0; i < p.textureSets.size(); ++i)
+        for (const auto& f : textureSetFields()) {
+            if (f.type != ParamType::Path) continue;
+            const QString file = std::get<QString>(f.get(p.textureSets[i]));
+            if (!file.isEmpty() && !QFileInfo::exists(file))
+                result.warnings.push_back(
+                    {QStringLiteral("textureSets[%1].%2").arg(i).arg(qs(f.key)),
+                     QStringLiteral("file not found: %1 (shown as a checker)").arg(file)});
+        }
     // Triplanar slots naming no texture set render as the placeholder: worth a warning, not a refusal.
     QSet<QString> names;
     for (const auto& t : p.textureSets) names.insert(t.name);

@@ -34,6 +34,12 @@ target_link_libraries(strata_offscreen_tests PRIVATE strata_image PkgConfig::OII
 target_compile_definitions(strata_offscreen_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(strata_offscreen_tests DISCOVERY_TIMEOUT 60)
 
+# Texture files: formats, precision, colour conversion, bad input.
+add_executable(strata_texture_tests render/TextureImageTest.cpp)
+target_link_libraries(strata_texture_tests PRIVATE strata_image PkgConfig::OIIO GTest::gtest GTest::gtest_main)
+target_compile_definitions(strata_texture_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(strata_texture_tests DISCOVERY_TIMEOUT 60)
+
 # The OCIO display pass against OCIO's CPU processor, headless.
 add_executable(strata_colour_tests render/ColourPipelineTest.cpp)
 target_link_libraries(strata_colour_tests PRIVATE strata_render Qt6::Core GTest::gtest GTest::gtest_main)

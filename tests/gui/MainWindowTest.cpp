@@ -7,11 +7,12 @@
 #include "TerrainViewport.h"
 
 #include <QElapsedTimer>
-#include <QProcess>
-#include <QTemporaryDir>
+#include <QFileInfo>
 #include <QImage>
 #include <QMenuBar>
+#include <QProcess>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QtTest>
 
 using strata::ui::MainWindow;
@@ -127,9 +128,10 @@ private Q_SLOTS:
         const QString png = dir.filePath(QStringLiteral("torus.png"));
         QProcess cli;
         cli.start(QStringLiteral(STRATA_BINARY),
-                  {QStringLiteral("render"), QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/torus.strata.json"),
-                   QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("64x64"), QStringLiteral("--set"),
-                   QStringLiteral("density.minorRadius=0.2")});
+                  {QStringLiteral("render"),
+                   QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/torus.strata.json"),
+                   QStringLiteral("-o"), png, QStringLiteral("--size"), QStringLiteral("64x64"),
+                   QStringLiteral("--set"), QStringLiteral("density.minorRadius=0.2")});
         QVERIFY(cli.waitForFinished(60000));
         QCOMPARE(cli.exitCode(), 0);
         MainWindow w;
@@ -146,6 +148,11 @@ private Q_SLOTS:
         w.show();
         QVERIFY(w.openProject(QString::fromLatin1(strata::ui::kBundledDefaultProject)));
         QCOMPARE(w.project().density.preset, strata::DensityPreset::Cascades);
+        // Its texture sets resolve to the textures embedded beside it, so nothing is reported missing.
+        QCOMPARE(w.project().textureSets.size(), size_t(4));
+        QCOMPARE(w.project().textureSets[0].albedo, QStringLiteral(":/textures/rock_albedo.png"));
+        QVERIFY(QFileInfo::exists(w.project().textureSets[0].albedo));
+        QVERIFY(!w.statusBar()->currentMessage().contains(QLatin1String("not found")));
     }
 };
 
