@@ -223,7 +223,7 @@ std::span<const TextureSetField> textureSetFields()
         STRATA_TEXT(TextureSet, Path, "height", height, "", "height map (raw, 1 = top)"),
         STRATA_TEXT(TextureSet, Path, "roughness", roughness, "", "optional roughness map (raw)"),
         STRATA_TEXT(TextureSet, Path, "ao", ao, "", "optional ambient occlusion map (raw)"),
-        STRATA_TEXT(TextureSet, String, "albedoColourSpace", albedoColourSpace, "sRGB",
+        STRATA_TEXT(TextureSet, String, "albedoColourSpace", albedoColourSpace, "sRGB - Texture",
                     "OCIO colour space of the albedo image"),
     };
     return table;

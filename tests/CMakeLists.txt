@@ -76,3 +76,8 @@ add_test(NAME gui.MainWindow
 # Memory errors are still caught; the core tests keep leak checking.
 set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")
+# The same window on a context too old for the renderers: a clear message, no crash.
+add_test(NAME gui.OpenGLTooOld
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:strata_gui_tests> anOldOpenGLIsNamedInsteadOfCrashing)
+set_tests_properties(gui.OpenGLTooOld PROPERTIES TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0;MESA_GL_VERSION_OVERRIDE=3.3")

@@ -44,8 +44,9 @@ MainWindow::MainWindow(QWidget* parent)
     connect(rebuilder_, &TerrainRebuilder::started, this, [this] { busy_->setVisible(true); });
     connect(rebuilder_, &TerrainRebuilder::meshReady, this,
             [this](std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats) {
-                meshLabel_->setText(
-                    tr("%1  |  computing ambient occlusion...").arg(statistics(*mesh, stats)));
+                if (glFailure_.isEmpty())
+                    meshLabel_->setText(
+                        tr("%1  |  computing ambient occlusion...").arg(statistics(*mesh, stats)));
                 viewport_->setMesh(std::move(mesh));
             });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
@@ -142,7 +143,7 @@ bool MainWindow::openProject(const QString& path)
     viewport_->setColour(project_.colour);
     viewport_->setDebugView(project_.view.debug);
     viewport_->setFallbackBounds(project_.grid.boundsMin, project_.grid.boundsMax);
-    meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));
+    if (glFailure_.isEmpty()) meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));
     for (const Diagnostic& w : r.warnings)
         statusBar()->showMessage(tr("Warning: %1").arg(w.toString()), 8000);
     if (fromImage)
@@ -168,7 +169,7 @@ QString MainWindow::statistics(const Mesh& mesh, const TerrainBuildStats& stats)
 void MainWindow::onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats)
 {
     busy_->setVisible(rebuilder_->busy());
-    meshLabel_->setText(statistics(*mesh, stats));
+    if (glFailure_.isEmpty()) meshLabel_->setText(statistics(*mesh, stats));
     viewport_->setMesh(std::move(mesh));
 }
 
@@ -179,8 +180,10 @@ QString MainWindow::meshStatus() const
 
 void MainWindow::showGlFailure(const QString& message)
 {
+    // The reason replaces the mesh statistics for good: there is nothing to draw them for.
+    glFailure_ = message;
     mesherLabel_->setText(tr("OpenGL unavailable"));
-    statusBar()->showMessage(message);
+    meshLabel_->setText(message);
     if (!qEnvironmentVariableIsSet("STRATA_NO_DIALOGS")) QMessageBox::critical(this, tr("OpenGL"), message);
 }
 

@@ -33,7 +33,7 @@ public:
     const Project& project() const { return project_; }
     const QString& projectPath() const { return path_; }
     TerrainViewport* viewport() const { return viewport_; }
-    // The statistics text of the status bar (tests read it).
+    // The statistics text of the status bar (tests read it); the GL failure instead when there is one.
     QString meshStatus() const;
 
 private:
@@ -50,7 +50,7 @@ private:
     QLabel* meshLabel_ = nullptr;
     QLabel* mesherLabel_ = nullptr;
     QProgressBar* busy_ = nullptr;
-    bool frameWhenBuilt_ = false;
+    QString glFailure_; // why the viewport cannot draw, when it cannot
 };
 
 } // namespace strata::ui

@@ -142,6 +142,22 @@ private Q_SLOTS:
         QVERIFY(w.statusBar()->currentMessage().contains(QLatin1String("stored in the image")));
     }
 
+    // Run by ctest a second time with MESA_GL_VERSION_OVERRIDE=3.3 (gui.OpenGLTooOld); skipped otherwise.
+    void anOldOpenGLIsNamedInsteadOfCrashing()
+    {
+        if (qgetenv("MESA_GL_VERSION_OVERRIDE") != "3.3") QSKIP("needs MESA_GL_VERSION_OVERRIDE=3.3");
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json")));
+        QTRY_VERIFY(!w.viewport()->glError().isEmpty());
+        QVERIFY2(w.viewport()->glError().contains(
+                     QLatin1String("needs OpenGL 4.3 core; this context is OpenGL 3.3")),
+                 qPrintable(w.viewport()->glError()));
+        QTest::qWait(500); // let a build finish: it must not overwrite the reason
+        QVERIFY(w.meshStatus().contains(QLatin1String("needs OpenGL 4.3")));
+    }
+
     void opensTheBundledDefaultFromResources()
     {
         MainWindow w;
