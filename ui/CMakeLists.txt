@@ -4,6 +4,7 @@ add_library(strata_ui STATIC
   MainWindow.cpp
   StudioApp.cpp
   TerrainRebuilder.cpp
+  TextureLoader.cpp
   TerrainViewport.cpp
 )
 target_include_directories(strata_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 
 #include "TerrainRebuilder.h"
 #include "TerrainViewport.h"
+#include "TextureLoader.h"
 
 #include "ImageFile.h"
 #include "ProjectFile.h"
@@ -27,6 +28,16 @@ MainWindow::MainWindow(QWidget* parent)
     viewport_ = new TerrainViewport(this);
     setCentralWidget(viewport_);
     rebuilder_ = new TerrainRebuilder(this);
+    std::string colourWarning;
+    textures_ = new TextureLoader(
+        std::make_shared<render::TextureCache>(render::ColourConfig::load(colourWarning)), this);
+    connect(textures_, &TextureLoader::finished, this, [this](int loaded, const QStringList& warnings) {
+        textureStatus_ = warnings.isEmpty()
+                             ? tr("%n texture image(s) loaded", nullptr, loaded)
+                             : tr("%n texture image(s) loaded; shown as a checker: %1", nullptr, loaded)
+                                   .arg(warnings.join(QStringLiteral("; ")));
+        if (!warnings.isEmpty()) statusBar()->showMessage(textureStatus_);
+    });
 
     meshLabel_ = new QLabel(tr("No project"), this);
     mesherLabel_ = new QLabel(tr("CPU mesher"), this);
@@ -150,6 +161,8 @@ bool MainWindow::openProject(const QString& path)
         statusBar()->showMessage(
             tr("Opened the project stored in the image %1").arg(QFileInfo(path).fileName()));
     rebuilder_->request(project_);
+    textureStatus_.clear();
+    textures_->request(project_.textureSets);
     return true;
 }
 

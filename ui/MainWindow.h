@@ -19,6 +19,7 @@ struct Mesh;
 namespace strata::ui {
 
 class TerrainRebuilder;
+class TextureLoader;
 class TerrainViewport;
 
 class MainWindow : public QMainWindow {
@@ -35,6 +36,8 @@ public:
     TerrainViewport* viewport() const { return viewport_; }
     // The statistics text of the status bar (tests read it); the GL failure instead when there is one.
     QString meshStatus() const;
+    // "12 texture images loaded" or the missing ones, once the texture loader has reported.
+    const QString& textureStatus() const { return textureStatus_; }
 
 private:
     void createMenus();
@@ -47,10 +50,12 @@ private:
     QString path_;
     TerrainViewport* viewport_ = nullptr;
     TerrainRebuilder* rebuilder_ = nullptr;
+    TextureLoader* textures_ = nullptr;
     QLabel* meshLabel_ = nullptr;
     QLabel* mesherLabel_ = nullptr;
     QProgressBar* busy_ = nullptr;
-    QString glFailure_; // why the viewport cannot draw, when it cannot
+    QString glFailure_;
+    QString textureStatus_; // why the viewport cannot draw, when it cannot
 };
 
 } // namespace strata::ui

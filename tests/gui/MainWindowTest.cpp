@@ -158,6 +158,29 @@ private Q_SLOTS:
         QVERIFY(w.meshStatus().contains(QLatin1String("needs OpenGL 4.3")));
     }
 
+    void missingTexturesAreReportedWithoutBlockingTheProject()
+    {
+        QTemporaryDir dir;
+        QFile source(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json"));
+        QVERIFY(source.open(QIODevice::ReadOnly));
+        QByteArray json = source.readAll();
+        json.replace("../textures/sand_albedo.png", "no/such/sand.png");
+        const QString path = dir.filePath(QStringLiteral("sphere.strata.json"));
+        QFile out(path);
+        QVERIFY(out.open(QIODevice::WriteOnly));
+        out.write(json.replace("../textures/", STRATA_SOURCE_DIR "/resources/textures/"));
+        out.close();
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openProject(path)); // opens at once
+        QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000);
+        QVERIFY2(w.textureStatus().startsWith(QLatin1String("11 texture image")),
+                 qPrintable(w.textureStatus()));
+        QVERIFY(w.textureStatus().contains(QLatin1String("texture set \"sand\"")));
+        QVERIFY(w.textureStatus().contains(QLatin1String("no/such/sand.png: file not found")));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 30000);
+    }
+
     void opensTheBundledDefaultFromResources()
     {
         MainWindow w;
@@ -169,6 +192,8 @@ private Q_SLOTS:
         QCOMPARE(w.project().textureSets[0].albedo, QStringLiteral(":/textures/rock_albedo.png"));
         QVERIFY(QFileInfo::exists(w.project().textureSets[0].albedo));
         QVERIFY(!w.statusBar()->currentMessage().contains(QLatin1String("not found")));
+        QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000);
+        QCOMPARE(w.textureStatus(), QStringLiteral("12 texture image(s) loaded"));
     }
 };
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 namespace strata::render {
@@ -185,6 +186,40 @@ TEST(TextureImage, TheCacheGivesPlaceholdersAndRereadsChangedFiles)
     const auto second = cache.get(path, "Raw", 1, warning);
     EXPECT_NE(second, first);
     EXPECT_NE(second->pixels, first->pixels);
+}
+
+} // namespace
+} // namespace strata::render
+
+#include "HeadlessGlContext.h"
+#include "TextureUpload.h"
+
+namespace strata::render {
+namespace {
+
+TEST(TextureUpload, HeightsKeepFullPrecisionWithMipmapsAndTheTopRowAtVOne)
+{
+    unsetenv("DISPLAY");
+    HeadlessGlContext gl;
+    ASSERT_TRUE(gl.create()) << gl.error();
+    QString error;
+    const auto h = loadTexture(kTextures + "rock_height.png", "Raw", *ColourConfig::bundled(), error);
+    ASSERT_TRUE(h);
+    GpuTexture t = uploadTexture(*h);
+    EXPECT_EQ(t.levels, 10) << "512 down to 1";
+    std::vector<float> back(size_t(h->width) * size_t(h->height));
+    glBindTexture(GL_TEXTURE_2D, t.id);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RED, GL_FLOAT, back.data());
+    // GL's first row is v = 0, the image's bottom row.
+    for (int x = 0; x < h->width; x += 17) {
+        EXPECT_EQ(back[size_t(x)], h->pixels[size_t((h->height - 1) * h->width + x)]);
+        EXPECT_EQ(back[size_t((h->height - 1) * h->width + x)], h->pixels[size_t(x)]);
+    }
+    GLint w1 = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH, &w1);
+    EXPECT_EQ(w1, 256);
+    releaseTexture(t);
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
 } // namespace

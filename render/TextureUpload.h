@@ -1,0 +1,24 @@
+#pragma once
+// Uploads a TextureImage to OpenGL with a full mipmap chain. The image's top row becomes v = 1 (OpenGL's
+// convention, which the normal maps' +Y-up convention assumes). Colour images go to RGBA16F (scene-linear
+// values need more than 8 bits), single-channel maps to R32F (heights keep full precision).
+
+#include "TextureImage.h"
+
+#include <epoxy/gl.h>
+
+namespace strata::render {
+
+struct GpuTexture {
+    GLuint id = 0;
+    int width = 0;
+    int height = 0;
+    int levels = 0;
+};
+
+// With a context current. Anisotropic filtering is turned off on llvmpipe, where 8x costs ~9x per
+// sample (DESIGN.md), and set to 8x elsewhere when the driver offers it.
+GpuTexture uploadTexture(const TextureImage& image);
+void releaseTexture(GpuTexture& texture);
+
+} // namespace strata::render
