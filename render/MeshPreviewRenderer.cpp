@@ -25,13 +25,14 @@ bool MeshPreviewRenderer::initialize()
                  reinterpret_cast<const char*>(glGetString(GL_RENDERER)) + ")";
         return false;
     }
+    // A program that fails to build is replaced by the error shader (magenta stripes) and reported;
+    // the renderer keeps working.
     for (auto [program, vs, fs] : {std::tuple{&meshProgram_, "mesh_preview.vert", "mesh_preview.frag"},
                                    std::tuple{&backgroundProgram_, "background.vert", "background.frag"},
                                    std::tuple{&displayProgram_, "fullscreen.vert", "display.frag"}}) {
-        if (!program->build(vs, fs)) {
-            error_ = program->error();
-            return false;
-        }
+        if (program->build(vs, fs)) continue;
+        error_ += (error_.empty() ? "" : "\n") + program->error();
+        if (!program->build(vs, "error.frag")) return false; // not even the error shader: no GL worth using
     }
     glGenVertexArrays(1, &vao_);
     glGenVertexArrays(1, &emptyVao_);

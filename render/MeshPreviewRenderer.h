@@ -33,7 +33,8 @@ class MeshPreviewRenderer {
 public:
     ~MeshPreviewRenderer();
 
-    // With a context current; false with error() set (version too old, shader failure).
+    // With a context current; false with error() set when the context is too old. A shader that fails to
+    // build is drawn with the error shader instead, with error() set and initialize() still true.
     bool initialize();
     void upload(const Mesh& mesh);
     void renderScene(const PreviewFrame& frame);

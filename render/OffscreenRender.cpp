@@ -52,6 +52,7 @@ std::string renderImage(const Project& project, const Mesh& mesh, int width, int
 
     MeshPreviewRenderer renderer;
     if (!renderer.initialize()) return renderer.error();
+    if (!renderer.error().empty()) return renderer.error(); // an image of the error shader is no render
     renderer.upload(mesh);
     renderer.setColourConfig(std::move(colour));
     out.width = width;

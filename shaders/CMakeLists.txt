@@ -12,6 +12,7 @@ qt_add_resources(strata_shaders "shaders"
     density_uniforms.glsl
     display.frag
     display_ocio.frag
+    error.frag
     fullscreen.vert
     mesh_preview.frag
     mesh_preview.vert

@@ -52,6 +52,7 @@ void TerrainViewport::initializeGL()
         Q_EMIT glFailed(glError_);
         return;
     }
+    if (!renderer_->error().empty()) Q_EMIT colourProblem(QString::fromStdString(renderer_->error()));
     std::string warning;
     renderer_->setColourConfig(render::ColourConfig::load(warning));
     if (!warning.empty()) Q_EMIT colourProblem(QString::fromStdString(warning));

@@ -147,3 +147,27 @@ TEST_F(ColourPipeline, ABrokenOcioVariableFallsBackToTheBundledConfig)
 
 } // namespace
 } // namespace strata::render
+
+namespace strata::render {
+namespace {
+
+// A shader that does not compile reports its file and line through the driver's log, with a context.
+TEST_F(ColourPipeline, ShaderCompileFailuresNameFileAndLine)
+{
+    ShaderSource broken;
+    broken.files = {"broken_test.frag"};
+    broken.text = "#version 430 core\nout vec4 o;\nvoid main()\n{\n    o = vec4(undefinedThing, 1.0);\n}\n";
+    ShaderProgram program;
+    EXPECT_FALSE(program.build("fullscreen.vert", broken, "broken_test.frag"));
+    EXPECT_NE(program.error().find("broken_test.frag: compile failed"), std::string::npos) << program.error();
+    EXPECT_NE(program.error().find("broken_test.frag:5"), std::string::npos)
+        << "line 5 named: " << program.error();
+    EXPECT_NE(program.error().find("undefinedThing"), std::string::npos);
+    // The error shader itself builds: it is what a failed program is replaced with.
+    ShaderProgram fallback;
+    EXPECT_TRUE(fallback.build("fullscreen.vert", "error.frag")) << fallback.error();
+    fallback.release();
+}
+
+} // namespace
+} // namespace strata::render

@@ -90,6 +90,38 @@ TEST(TextureImage, EmbeddedTexturesLoadFromTheBinary)
     EXPECT_EQ(t->width, 512);
 }
 
+TEST(TextureImage, EveryAllowedFormatAndDepthLoads)
+{
+    QTemporaryDir dir;
+    struct Case {
+        const char* name;
+        OIIO::TypeDesc type;
+        int bits;
+    };
+    const Case cases[] = {{"h8.png", OIIO::TypeDesc::UINT8, 8},   {"h16.png", OIIO::TypeDesc::UINT16, 16},
+                          {"h.jpg", OIIO::TypeDesc::UINT8, 8},    {"h16.tif", OIIO::TypeDesc::UINT16, 16},
+                          {"h32.tif", OIIO::TypeDesc::FLOAT, 32}, {"h16.exr", OIIO::TypeDesc::HALF, 16},
+                          {"h32.exr", OIIO::TypeDesc::FLOAT, 32}, {"h8.tga", OIIO::TypeDesc::UINT8, 8}};
+    std::vector<float> ramp(64 * 64);
+    for (size_t i = 0; i < ramp.size(); ++i) ramp[i] = float(i % 64) / 63.0f;
+    for (const Case& c : cases) {
+        const std::string path = dir.filePath(QLatin1String(c.name)).toStdString();
+        auto out = OIIO::ImageOutput::create(path);
+        ASSERT_TRUE(out) << c.name;
+        ASSERT_TRUE(out->open(path, OIIO::ImageSpec(64, 64, 1, c.type))) << c.name;
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, ramp.data())) << c.name;
+        out->close();
+        QString error;
+        const auto t = loadTexture(QString::fromStdString(path), "Raw", *ColourConfig::bundled(), error);
+        ASSERT_TRUE(t) << c.name << ": " << error.toStdString();
+        EXPECT_EQ(t->sourceBits, c.bits) << c.name;
+        EXPECT_EQ(t->channels, 1) << c.name;
+        // JPEG is lossy; the others hold the ramp to their precision.
+        const float tolerance = std::string(c.name).find(".jpg") != std::string::npos ? 0.05f : 1.0f / 255.0f;
+        EXPECT_NEAR(t->pixels[40], ramp[40], tolerance) << c.name;
+    }
+}
+
 TEST(TextureImage, AlbedoConvertsFromSrgbToSceneLinear)
 {
     QTemporaryDir dir;
