@@ -25,6 +25,7 @@ public:
     void release();
 
     bool valid() const { return program_.valid(); }
+    size_t lutCount() const { return luts_.size(); }
     const std::string& error() const { return error_; }
     // What it was built for, to tell when a rebuild is needed.
     const std::string& key() const { return key_; }

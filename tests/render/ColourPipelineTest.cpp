@@ -33,7 +33,8 @@ std::vector<float> ramp()
 }
 
 // Runs the ramp through the GPU pass into a float target.
-std::vector<float> throughGpu(const ColourConfig& config, const std::string& view, std::string& error)
+std::vector<float> throughGpu(const ColourConfig& config, const std::string& view, std::string& error,
+                              size_t* luts = nullptr)
 {
     const std::vector<float> input = ramp();
     GLuint scene = 0, target = 0, fbo = 0, vao = 0;
@@ -53,6 +54,7 @@ std::vector<float> throughGpu(const ColourConfig& config, const std::string& vie
     OcioDisplayPass pass;
     std::vector<float> out(kRamp * 4, 0.0f);
     if (pass.build(config, "sRGB", view)) {
+        if (luts) *luts = pass.lutCount();
         pass.draw(scene, 0.0f, false, vao);
         glReadPixels(0, 0, kRamp, 1, GL_RGBA, GL_FLOAT, out.data());
     }
@@ -106,6 +108,53 @@ TEST_F(ColourPipeline, GpuPassMatchesTheCpuProcessor)
         }
         EXPECT_LT(worst, tolerance) << view << ": worst at " << at << " gpu " << gpu[size_t(at)] << " cpu "
                                     << cpu[size_t(at)];
+    }
+}
+
+// A config whose view is a 3-D LUT file and a 1-D LUT file: the pass uploads OCIO's LUT textures.
+TEST_F(ColourPipeline, LutBasedViewsMatchTheCpuToo)
+{
+    QTemporaryDir dir;
+    {
+        std::ofstream cube(dir.filePath("look.cube").toStdString());
+        cube << "LUT_3D_SIZE 5\n";
+        for (int b = 0; b < 5; ++b)
+            for (int g = 0; g < 5; ++g)
+                for (int r = 0; r < 5; ++r)
+                    cube << std::pow(r / 4.0, 1.3) << " " << (g / 4.0) * 0.9 + 0.05 << " "
+                         << 1.0 - std::pow(1.0 - b / 4.0, 1.5) << "\n";
+        std::ofstream spi(dir.filePath("curve.spi1d").toStdString());
+        spi << "Version 1\nFrom 0.0 1.0\nLength 64\nComponents 1\n{\n";
+        for (int i = 0; i < 64; ++i) spi << std::sqrt(i / 63.0) << "\n";
+        spi << "}\n";
+        std::ofstream cfg(dir.filePath("lut.ocio").toStdString());
+        cfg << "ocio_profile_version: 2\nsearch_path: \"" << dir.path().toStdString() << "\"\n"
+            << "roles: {default: lin, scene_linear: lin}\nfile_rules: [!<Rule> {name: Default, colorspace: "
+               "default}]\n"
+            << "displays:\n  sRGB:\n    - !<View> {name: Look, colorspace: looked}\n    - !<View> {name: "
+               "Curve, colorspace: curved}\n"
+            << "colorspaces:\n  - !<ColorSpace> {name: lin}\n"
+            << "  - !<ColorSpace>\n    name: looked\n    from_scene_reference: !<FileTransform> {src: "
+               "look.cube, interpolation: linear}\n"
+            << "  - !<ColorSpace>\n    name: curved\n    from_scene_reference: !<FileTransform> {src: "
+               "curve.spi1d, interpolation: linear}\n";
+    }
+    std::string error;
+    const auto config = ColourConfig::fromFile(dir.filePath("lut.ocio").toStdString(), error);
+    ASSERT_TRUE(config) << error;
+    for (const char* view : {"Look", "Curve"}) {
+        size_t luts = 0;
+        const std::vector<float> gpu = throughGpu(*config, view, error, &luts);
+        ASSERT_TRUE(error.empty()) << view << ": " << error;
+        EXPECT_GE(luts, 1u) << view << ": the LUT reaches the GPU as a texture";
+        std::vector<float> cpu = ramp();
+        ASSERT_TRUE(config->applyCpu("sRGB", view, cpu.data(), kRamp, error)) << error;
+        float worst = 0.0f;
+        for (size_t i = 0; i < cpu.size(); ++i)
+            if (i % 4 != 3) worst = std::max(worst, std::abs(gpu[i] - cpu[i]));
+        // LUTs interpolated by the texture unit: llvmpipe filters in float; hardware with 8-bit filter
+        // weights would need ~4e-3.
+        EXPECT_LT(worst, 2e-3f) << view;
     }
 }
 
