@@ -17,6 +17,10 @@ target_link_libraries(strata_core_tests PRIVATE strata_core GTest::gtest GTest::
 target_compile_definitions(strata_core_tests PRIVATE
   STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
+# Tests that create GL contexts: under the asan preset leak checking is off for them, because Mesa's
+# llvmpipe leaks JIT-compiled blocks at exit that no suppression can name (their frames have no module).
+# Memory errors and undefined behaviour are still caught; the core tests keep leak checking.
+set(STRATA_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
 gtest_discover_tests(strata_core_tests DISCOVERY_TIMEOUT 60)
 
 if(STRATA_BUILD_BENCH)
@@ -32,26 +36,26 @@ gtest_discover_tests(strata_render_tests DISCOVERY_TIMEOUT 60)
 add_executable(strata_offscreen_tests render/OffscreenRenderTest.cpp)
 target_link_libraries(strata_offscreen_tests PRIVATE strata_image PkgConfig::OIIO GTest::gtest GTest::gtest_main)
 target_compile_definitions(strata_offscreen_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(strata_offscreen_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(strata_offscreen_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")
 
 # Texture files: formats, precision, colour conversion, bad input.
 add_executable(strata_texture_tests render/TextureImageTest.cpp)
 target_link_libraries(strata_texture_tests PRIVATE strata_image PkgConfig::OIIO GTest::gtest GTest::gtest_main)
 target_compile_definitions(strata_texture_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(strata_texture_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(strata_texture_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")
 
 # The OCIO display pass against OCIO's CPU processor, headless.
 add_executable(strata_colour_tests render/ColourPipelineTest.cpp)
 target_link_libraries(strata_colour_tests PRIVATE strata_render Qt6::Core GTest::gtest GTest::gtest_main)
 target_compile_definitions(strata_colour_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(strata_colour_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(strata_colour_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")
 
 # Golden renders of the bundled projects (tests/goldens), headless.
 add_executable(strata_golden_tests render/GoldenRenderTest.cpp render/GoldenImage.cpp)
 target_include_directories(strata_golden_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
 target_link_libraries(strata_golden_tests PRIVATE strata_render PkgConfig::OIIO GTest::gtest GTest::gtest_main)
 target_compile_definitions(strata_golden_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(strata_golden_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(strata_golden_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")
 
 # The strata binary run as a user runs it (no DISPLAY).
 add_executable(strata_cli_tests cli/CliTest.cpp)
@@ -59,7 +63,7 @@ target_link_libraries(strata_cli_tests PRIVATE Qt6::Core GTest::gtest GTest::gte
 target_compile_definitions(strata_cli_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   STRATA_BINARY="$<TARGET_FILE:strata>")
 add_dependencies(strata_cli_tests strata)
-gtest_discover_tests(strata_cli_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(strata_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")
 
 # GUI tests drive the real main window; they need an X server, so ctest starts a private Xvfb
 # (Qt's offscreen platform has no working core-profile GL, see DESIGN.md).
@@ -71,9 +75,7 @@ target_compile_definitions(strata_gui_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT
 add_dependencies(strata_gui_tests strata)
 add_test(NAME gui.MainWindow
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:strata_gui_tests>)
-# Under the asan preset, leak checking is off for this test only: libdbus and Mesa's JIT-compiled
-# llvmpipe code leak small blocks at exit that no suppression can name (their frames have no module).
-# Memory errors are still caught; the core tests keep leak checking.
+# Leak checking off under asan as for the other GL tests (libdbus leaks too).
 set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")
 # The same window on a context too old for the renderers: a clear message, no crash.
