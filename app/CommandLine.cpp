@@ -138,18 +138,26 @@ int validate(const Options& o)
     return 0;
 }
 
+// The project (with --set, --no-ao) and its CPU mesh; nullopt when the project is invalid.
+std::optional<Project> loadAndMesh(const Options& o, Mesh& mesh, TerrainBuildStats& stats)
+{
+    std::optional<Project> p = load(o);
+    if (!p) return std::nullopt;
+    if (!o.ambientOcclusion) p->ao.strength = 0.0f;
+    TerrainBuilder builder;
+    stats = builder.build(*p, mesh, o.threads);
+    return p;
+}
+
 int mesh(const Options& o)
 {
     if (o.output.isEmpty())
         return usage(QStringLiteral("mesh: where to? (strata mesh PROJECT -o FILE.obj|.ply)"));
     if (!meshFormatForPath(o.output))
         return usage(QStringLiteral("mesh: %1: unknown mesh format (use .obj or .ply)").arg(o.output));
-    std::optional<Project> p = load(o);
-    if (!p) return kExitInvalid;
-    if (!o.ambientOcclusion) p->ao.strength = 0.0f;
-    TerrainBuilder builder;
     Mesh m;
-    const TerrainBuildStats s = builder.build(*p, m, o.threads);
+    TerrainBuildStats s;
+    if (!loadAndMesh(o, m, s)) return kExitInvalid;
     if (auto error = writeMesh(m, o.output)) {
         err() << "strata: " << *error << "\n";
         return kExitInvalid;
@@ -204,18 +212,16 @@ int renderCommand(const Options& o)
                                         "--view terrain renders"));
         return usage(QStringLiteral("--view: expected terrain or materials, got '%1'").arg(o.view));
     }
-    std::optional<Project> p = load(o);
-    if (!p) return kExitInvalid;
-    if (!o.ambientOcclusion) p->ao.strength = 0.0f;
-    TerrainBuilder builder;
-    Mesh mesh;
-    const TerrainBuildStats stats = builder.build(*p, mesh, o.threads);
-
+    // GL first: without it there is no point in meshing.
     render::HeadlessGlContext gl;
     if (!gl.create()) {
         err() << "strata: render: " << QString::fromStdString(gl.error()) << "\n";
         return kExitInvalid;
     }
+    Mesh mesh;
+    TerrainBuildStats stats;
+    const std::optional<Project> p = loadAndMesh(o, mesh, stats);
+    if (!p) return kExitInvalid;
     std::string colourWarning;
     const auto colour = render::ColourConfig::load(colourWarning);
     if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
