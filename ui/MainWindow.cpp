@@ -36,7 +36,7 @@ MainWindow::MainWindow(QWidget* parent)
                              ? tr("%n texture image(s) loaded", nullptr, loaded)
                              : tr("%n texture image(s) loaded; shown as a checker: %1", nullptr, loaded)
                                    .arg(warnings.join(QStringLiteral("; ")));
-        if (!warnings.isEmpty()) statusBar()->showMessage(textureStatus_);
+        if (!warnings.isEmpty()) notify(textureStatus_);
     });
 
     meshLabel_ = new QLabel(tr("No project"), this);
@@ -48,7 +48,11 @@ MainWindow::MainWindow(QWidget* parent)
     busy_->setMaximumWidth(120);
     busy_->setFormat(tr("Meshing"));
     busy_->setVisible(false);
+    noticeLabel_ = new QLabel(this);
+    noticeLabel_->setObjectName(QStringLiteral("notice"));
+    noticeLabel_->setStyleSheet(QStringLiteral("color: #b35c00"));
     statusBar()->addWidget(meshLabel_, 1);
+    statusBar()->addWidget(noticeLabel_, 1);
     statusBar()->addPermanentWidget(busy_);
     statusBar()->addPermanentWidget(mesherLabel_);
 
@@ -62,8 +66,14 @@ MainWindow::MainWindow(QWidget* parent)
             });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
     connect(viewport_, &TerrainViewport::glFailed, this, &MainWindow::showGlFailure);
-    connect(viewport_, &TerrainViewport::colourProblem, this,
-            [this](const QString& message) { statusBar()->showMessage(tr("Colour: %1").arg(message)); });
+    connect(viewport_, &TerrainViewport::colourProblem, this, [this](const QString& message) {
+        // An empty message: the problem went away (the project's display/view works now).
+        if (message.isEmpty()) {
+            if (notice().startsWith(tr("Colour:"))) notify(QString());
+        } else {
+            notify(tr("Colour: %1").arg(message));
+        }
+    });
     connect(viewport_, &TerrainViewport::cameraChanged, this,
             [this](const CameraSettings& c) { project_.camera = c; });
     createMenus();
@@ -140,11 +150,12 @@ bool MainWindow::openProject(const QString& path)
         box.setInformativeText(lines.mid(0, 5).join(QLatin1Char('\n')));
         box.setObjectName(QStringLiteral("openErrorBox"));
         if (qEnvironmentVariableIsSet("STRATA_NO_DIALOGS"))
-            statusBar()->showMessage(lines.join(QStringLiteral("; ")));
+            notify(lines.join(QStringLiteral("; ")));
         else
             box.exec();
         return false;
     }
+    notify(QString());
     project_ = *r.project;
     savedCamera_ = project_.camera;
     path_ = path;
@@ -155,11 +166,8 @@ bool MainWindow::openProject(const QString& path)
     viewport_->setDebugView(project_.view.debug);
     viewport_->setFallbackBounds(project_.grid.boundsMin, project_.grid.boundsMax);
     if (glFailure_.isEmpty()) meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));
-    for (const Diagnostic& w : r.warnings)
-        statusBar()->showMessage(tr("Warning: %1").arg(w.toString()), 8000);
-    if (fromImage)
-        statusBar()->showMessage(
-            tr("Opened the project stored in the image %1").arg(QFileInfo(path).fileName()));
+    for (const Diagnostic& w : r.warnings) notify(tr("Warning: %1").arg(w.toString()));
+    if (fromImage) notify(tr("Opened the project stored in the image %1").arg(QFileInfo(path).fileName()));
     rebuilder_->request(project_);
     textureStatus_.clear();
     textures_->request(project_.textureSets);
@@ -189,6 +197,18 @@ void MainWindow::onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuil
 QString MainWindow::meshStatus() const
 {
     return meshLabel_->text();
+}
+
+QString MainWindow::notice() const
+{
+    return noticeLabel_->toolTip();
+}
+
+void MainWindow::notify(const QString& message)
+{
+    // Warnings stay until replaced: a label of their own, elided, whole in the tooltip.
+    noticeLabel_->setToolTip(message);
+    noticeLabel_->setText(noticeLabel_->fontMetrics().elidedText(message, Qt::ElideRight, 600));
 }
 
 void MainWindow::showGlFailure(const QString& message)

@@ -36,6 +36,8 @@ public:
     TerrainViewport* viewport() const { return viewport_; }
     // The statistics text of the status bar (tests read it); the GL failure instead when there is one.
     QString meshStatus() const;
+    // The latest warning or note in the status bar (unknown keys, missing textures, colour, images), whole.
+    QString notice() const;
     // "12 texture images loaded" or the missing ones, once the texture loader has reported.
     const QString& textureStatus() const { return textureStatus_; }
 
@@ -44,6 +46,7 @@ private:
     void onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats);
     QString statistics(const Mesh& mesh, const TerrainBuildStats& stats) const;
     void showGlFailure(const QString& message);
+    void notify(const QString& message);
 
     Project project_;
     CameraSettings savedCamera_; // as the project file has it
@@ -52,6 +55,7 @@ private:
     TerrainRebuilder* rebuilder_ = nullptr;
     TextureLoader* textures_ = nullptr;
     QLabel* meshLabel_ = nullptr;
+    QLabel* noticeLabel_ = nullptr;
     QLabel* mesherLabel_ = nullptr;
     QProgressBar* busy_ = nullptr;
     QString glFailure_;

@@ -4,6 +4,7 @@
 #include "TerrainViewport.h"
 
 #include "OrbitCamera.h"
+#include "Project.h"
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -21,6 +22,11 @@ TerrainViewport::TerrainViewport(QWidget* parent)
     : QOpenGLWidget(parent)
     , renderer_(std::make_unique<render::MeshPreviewRenderer>())
 {
+    // Until a project arrives, its defaults (an empty display name would be a colour error).
+    const Project defaults = Project::defaults();
+    camera_ = defaults.camera;
+    light_ = defaults.light;
+    colour_ = defaults.colour;
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
 }
@@ -85,7 +91,7 @@ void TerrainViewport::paintGL()
     const QString colourError = QString::fromStdString(renderer_->colourError());
     if (colourError != lastColourError_) {
         lastColourError_ = colourError;
-        if (!colourError.isEmpty()) Q_EMIT colourProblem(colourError);
+        Q_EMIT colourProblem(colourError); // empty: it is solved
     }
 }
 

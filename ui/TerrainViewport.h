@@ -40,7 +40,8 @@ public:
 Q_SIGNALS:
     void cameraChanged(const strata::CameraSettings& camera);
     void glFailed(const QString& message);
-    // The colour config or the project's display/view could not be used (a fallback is shown).
+    // The colour config or the project's display/view could not be used (a fallback is shown); an empty
+    // message when that is over.
     void colourProblem(const QString& message);
 
 protected:

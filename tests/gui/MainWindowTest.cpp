@@ -37,6 +37,7 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("triangles")), 30000);
         QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 30000);
         QVERIFY(w.windowTitle().contains(QLatin1String("sphere.strata.json")));
+        QVERIFY2(!w.notice().startsWith(QLatin1String("Colour:")), qPrintable(w.notice())); // OCIO works
 
         QTRY_VERIFY(w.viewport()->glError().isEmpty());
         const QImage frame = w.viewport()->grabFramebuffer();
@@ -102,7 +103,7 @@ private Q_SLOTS:
         QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/torus.strata.json")));
         QVERIFY(!w.openProject(QStringLiteral("/nonexistent/broken.json")));
         QVERIFY(w.projectPath().endsWith(QLatin1String("torus.strata.json")));
-        QVERIFY(w.statusBar()->currentMessage().contains(QLatin1String("cannot open")));
+        QVERIFY(w.notice().contains(QLatin1String("cannot open")));
     }
 
     void aNewRequestSupersedesTheBuildInProgress()
@@ -139,7 +140,7 @@ private Q_SLOTS:
         QVERIFY(w.openProject(png));
         QCOMPARE(w.project().density.preset, strata::DensityPreset::Torus);
         QCOMPARE(w.project().density.minorRadius, 0.2f);
-        QVERIFY(w.statusBar()->currentMessage().contains(QLatin1String("stored in the image")));
+        QVERIFY(w.notice().contains(QLatin1String("stored in the image")));
     }
 
     // Run by ctest a second time with MESA_GL_VERSION_OVERRIDE=3.3 (gui.OpenGLTooOld); skipped otherwise.
@@ -191,7 +192,7 @@ private Q_SLOTS:
         QCOMPARE(w.project().textureSets.size(), size_t(4));
         QCOMPARE(w.project().textureSets[0].albedo, QStringLiteral(":/textures/rock_albedo.png"));
         QVERIFY(QFileInfo::exists(w.project().textureSets[0].albedo));
-        QVERIFY(!w.statusBar()->currentMessage().contains(QLatin1String("not found")));
+        QVERIFY(!w.notice().contains(QLatin1String("not found")));
         QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000);
         QCOMPARE(w.textureStatus(), QStringLiteral("12 texture image(s) loaded"));
     }
