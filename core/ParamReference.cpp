@@ -7,11 +7,6 @@
 namespace strata {
 namespace {
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
-
 QString num(double d)
 {
     return QString::number(d, 'g', 10);
@@ -26,7 +21,7 @@ template <class Owner> QString range(const FieldDef<Owner>& f)
         return QStringLiteral("%1 .. %2").arg(num(f.min), num(f.max));
     case ParamType::Enum: {
         QStringList names;
-        for (auto n : f.enumNames) names << QLatin1Char('`') + qs(n) + QLatin1Char('`');
+        for (auto n : f.enumNames) names << QLatin1Char('`') + toQString(n) + QLatin1Char('`');
         return names.join(QStringLiteral(", "));
     }
     case ParamType::Bool:
@@ -56,10 +51,10 @@ template <class Owner> QString table(std::span<const FieldDef<Owner>> fields, bo
                                              "|---|---|---|---|---|---|\n");
     for (const auto& f : fields) {
         s += QStringLiteral("| `%1` | %2 | `%3` | %4 | %5 |")
-                 .arg(qs(f.key), typeName(f.type), formatValue(f.defaultValue), range(f),
+                 .arg(toQString(f.key), typeName(f.type), formatValue(f.defaultValue), range(f),
                       f.step > 0 ? num(f.step) : QStringLiteral("-"));
         if (withPresets) s += QStringLiteral(" %1 |").arg(presets(f.presets));
-        s += QStringLiteral(" %1 |\n").arg(qs(f.description));
+        s += QStringLiteral(" %1 |\n").arg(toQString(f.description));
     }
     return s;
 }
@@ -67,9 +62,9 @@ template <class Owner> QString table(std::span<const FieldDef<Owner>> fields, bo
 QString listHeading(const ListDef& l)
 {
     return QStringLiteral("\n### `%1` (array, at most %2)\n\n%3. Each element:\n\n")
-        .arg(qs(l.key))
+        .arg(toQString(l.key))
         .arg(l.maxCount)
-        .arg(qs(l.description));
+        .arg(toQString(l.description));
 }
 
 } // namespace

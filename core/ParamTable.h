@@ -74,6 +74,12 @@ template <class Owner> void applyDefaults(std::span<const FieldDef<Owner>> table
     for (const auto& f : table) f.set(owner, f.defaultValue);
 }
 
+// The table's keys and texts are UTF-8 string_views; messages and JSON are QString.
+inline QString toQString(std::string_view s)
+{
+    return QString::fromUtf8(s.data(), qsizetype(s.size()));
+}
+
 // Human-readable forms, for messages and docs: "0.8", "true", "\"cascades\"", "[0, 0, 0]".
 QString formatValue(const ParamValue& v);
 QString typeName(ParamType t);

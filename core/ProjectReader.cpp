@@ -16,11 +16,6 @@
 namespace strata {
 namespace {
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
-
 QString rangeText(double lo, double hi)
 {
     return QStringLiteral("[%1, %2]").arg(QString::number(lo, 'g', 10), QString::number(hi, 'g', 10));
@@ -71,7 +66,7 @@ struct Reader {
             return std::nullopt;
         case ParamType::Enum: {
             QStringList names;
-            for (auto n : f.enumNames) names << qs(n);
+            for (auto n : f.enumNames) names << toQString(n);
             if (v.isString() && names.contains(v.toString())) return ParamValue{v.toString()};
             error(path, QStringLiteral("expected one of %1, got %2")
                             .arg(names.join(QStringLiteral(", ")), json::describe(v)));
@@ -113,10 +108,10 @@ struct Reader {
                 Owner& out)
     {
         for (const auto& f : table) {
-            const auto steps = json::splitPath(qs(f.key));
+            const auto steps = json::splitPath(toQString(f.key));
             const QJsonValue v = json::get(object, *steps);
             if (v.isUndefined()) continue;
-            if (auto parsed = value(f, v, prefix + qs(f.key))) f.set(out, *parsed);
+            if (auto parsed = value(f, v, prefix + toQString(f.key))) f.set(out, *parsed);
         }
     }
 
@@ -125,7 +120,7 @@ struct Reader {
     void list(const QJsonObject& root, const ListDef& def, std::span<const FieldDef<Element>> table,
               std::vector<Element>& out)
     {
-        const QString key = qs(def.key);
+        const QString key = toQString(def.key);
         const QJsonValue v = json::get(root, *json::splitPath(key));
         if (v.isUndefined()) return; // keep the defaults
         if (!v.isArray()) {
@@ -140,7 +135,7 @@ struct Reader {
         }
         out.clear();
         QSet<QString> known;
-        for (const auto& f : table) known.insert(qs(f.key));
+        for (const auto& f : table) known.insert(toQString(f.key));
         for (qsizetype i = 0; i < a.size(); ++i) {
             const QString path = QStringLiteral("%1[%2]").arg(key).arg(i);
             if (!a.at(i).isObject()) {
@@ -164,7 +159,7 @@ const QSet<QString>& sectionNames()
     static const QSet<QString> sections = [] {
         QSet<QString> s;
         for (const auto& p : projectParams()) {
-            const QString key = qs(p.key);
+            const QString key = toQString(p.key);
             s.insert(key.left(key.indexOf(QLatin1Char('.'))));
         }
         return s;
@@ -177,9 +172,9 @@ QJsonObject unknownPart(QJsonObject root)
 {
     root.remove(QStringLiteral("format"));
     root.remove(QStringLiteral("version"));
-    for (const auto& p : projectParams()) json::remove(root, *json::splitPath(qs(p.key)));
+    for (const auto& p : projectParams()) json::remove(root, *json::splitPath(toQString(p.key)));
     for (const ListDef* l : {&kPillarList, &kOctaveList, &kTextureSetList})
-        json::remove(root, *json::splitPath(qs(l->key)));
+        json::remove(root, *json::splitPath(toQString(l->key)));
     return root;
 }
 
@@ -261,7 +256,7 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
             const QString file = std::get<QString>(f.get(p.textureSets[i]));
             if (!file.isEmpty() && !QFileInfo::exists(file))
                 result.warnings.push_back(
-                    {QStringLiteral("textureSets[%1].%2").arg(i).arg(qs(f.key)),
+                    {QStringLiteral("textureSets[%1].%2").arg(i).arg(toQString(f.key)),
                      QStringLiteral("file not found: %1 (shown as a checker)").arg(file)});
         }
     // Triplanar slots naming no texture set render as the placeholder: worth a warning, not a refusal.

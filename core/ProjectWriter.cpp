@@ -18,11 +18,6 @@
 namespace strata {
 namespace {
 
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
-
 // Model values are floats; write the shortest decimal that reads back as the same float ("0.8", not
 // "0.800000011920929"), so project files stay readable and diff cleanly.
 QJsonValue number(double d)
@@ -67,7 +62,7 @@ QJsonArray listToJson(const std::vector<Element>& list, std::span<const FieldDef
     QJsonArray a;
     for (const Element& e : list) {
         QJsonObject o = e.extra;
-        for (const auto& f : table) json::set(o, *json::splitPath(qs(f.key)), toJson(f, e, base));
+        for (const auto& f : table) json::set(o, *json::splitPath(toQString(f.key)), toJson(f, e, base));
         a.append(o);
     }
     return a;
@@ -81,12 +76,13 @@ QJsonObject projectToJson(const Project& p, const QString& baseDir)
     QJsonObject root = p.unknownKeys;
     root.insert(QStringLiteral("format"), QLatin1String(kProjectFormatName));
     root.insert(QStringLiteral("version"), kProjectFormatVersion);
-    for (const auto& f : projectParams()) json::set(root, *json::splitPath(qs(f.key)), toJson(f, p, base));
-    json::set(root, *json::splitPath(qs(kPillarList.key)),
+    for (const auto& f : projectParams())
+        json::set(root, *json::splitPath(toQString(f.key)), toJson(f, p, base));
+    json::set(root, *json::splitPath(toQString(kPillarList.key)),
               listToJson(p.density.pillars, pillarFields(), base));
-    json::set(root, *json::splitPath(qs(kOctaveList.key)),
+    json::set(root, *json::splitPath(toQString(kOctaveList.key)),
               listToJson(p.density.octaves, octaveFields(), base));
-    json::set(root, *json::splitPath(qs(kTextureSetList.key)),
+    json::set(root, *json::splitPath(toQString(kTextureSetList.key)),
               listToJson(p.textureSets, textureSetFields(), base));
     return root;
 }
@@ -133,7 +129,7 @@ template <class Owner>
 std::optional<ParamType> fieldType(std::span<const FieldDef<Owner>> table, const QString& key)
 {
     for (const auto& f : table)
-        if (qs(f.key) == key) return f.type;
+        if (toQString(f.key) == key) return f.type;
     return std::nullopt;
 }
 
@@ -187,12 +183,13 @@ std::optional<QString> applyOverride(QJsonObject& root, const QString& assignmen
     if (const ProjectParam* p = findProjectParam(key.toStdString())) type = p->type;
     // A list element's field: "<list>[i].<field>".
     for (const ListDef* list : {&kPillarList, &kOctaveList, &kTextureSetList}) {
-        if (type || !key.startsWith(qs(list->key) + QLatin1Char('[')) || steps->size() < 2) continue;
+        if (type || !key.startsWith(toQString(list->key) + QLatin1Char('[')) || steps->size() < 2) continue;
         type = elementFieldType(*list, steps->last());
         if (!type)
-            return QStringLiteral("--set %1: %2 has no field '%3'").arg(key, qs(list->key), steps->last());
+            return QStringLiteral("--set %1: %2 has no field '%3'")
+                .arg(key, toQString(list->key), steps->last());
         // A list the document leaves out is the default list: index into that.
-        const QStringList listSteps = *json::splitPath(qs(list->key));
+        const QStringList listSteps = *json::splitPath(toQString(list->key));
         if (json::get(root, listSteps).isUndefined())
             json::set(root, listSteps, json::get(projectToJson(Project::defaults(), QString()), listSteps));
     }

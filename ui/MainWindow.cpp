@@ -28,9 +28,11 @@ MainWindow::MainWindow(QWidget* parent)
     viewport_ = new TerrainViewport(this);
     setCentralWidget(viewport_);
     rebuilder_ = new TerrainRebuilder(this);
+    // One colour config for the viewport's final pass and the textures' conversion.
     std::string colourWarning;
-    textures_ = new TextureLoader(
-        std::make_shared<render::TextureCache>(render::ColourConfig::load(colourWarning)), this);
+    const auto colour = render::ColourConfig::load(colourWarning);
+    viewport_->setColourConfig(colour);
+    textures_ = new TextureLoader(std::make_shared<render::TextureCache>(colour), this);
     connect(textures_, &TextureLoader::finished, this, [this](int loaded, const QStringList& warnings) {
         textureStatus_ = warnings.isEmpty()
                              ? tr("%n texture image(s) loaded", nullptr, loaded)
@@ -78,6 +80,8 @@ MainWindow::MainWindow(QWidget* parent)
             [this](const CameraSettings& c) { project_.camera = c; });
     createMenus();
     setWindowTitle(tr("Strata"));
+    if (!colourWarning.empty()) configNotice_ = tr("Colour: %1").arg(QString::fromStdString(colourWarning));
+    notify(configNotice_);
 }
 
 MainWindow::~MainWindow() = default;
@@ -155,7 +159,7 @@ bool MainWindow::openProject(const QString& path)
             box.exec();
         return false;
     }
-    notify(QString());
+    notify(configNotice_); // a broken $OCIO stays reported; the last project's notes go
     project_ = *r.project;
     savedCamera_ = project_.camera;
     path_ = path;

@@ -59,7 +59,9 @@ private:
     QLabel* mesherLabel_ = nullptr;
     QProgressBar* busy_ = nullptr;
     QString glFailure_;
-    QString textureStatus_; // why the viewport cannot draw, when it cannot
+    QString textureStatus_;
+    QString configNotice_; // a problem with the colour config, reported for as long as the window lives //
+                           // why the viewport cannot draw, when it cannot
 };
 
 } // namespace strata::ui

@@ -59,9 +59,7 @@ void TerrainViewport::initializeGL()
         return;
     }
     if (!renderer_->error().empty()) Q_EMIT colourProblem(QString::fromStdString(renderer_->error()));
-    std::string warning;
-    renderer_->setColourConfig(render::ColourConfig::load(warning));
-    if (!warning.empty()) Q_EMIT colourProblem(QString::fromStdString(warning));
+    renderer_->setColourConfig(colourConfig_);
     glReady_ = true;
     meshDirty_ = mesh_ != nullptr;
 }
@@ -117,6 +115,17 @@ void TerrainViewport::setLight(const LightSettings& light)
 void TerrainViewport::setColour(const ColourSettings& colour)
 {
     colour_ = colour;
+    update();
+}
+
+void TerrainViewport::setColourConfig(std::shared_ptr<const render::ColourConfig> config)
+{
+    colourConfig_ = std::move(config);
+    if (glReady_) {
+        makeCurrent();
+        renderer_->setColourConfig(colourConfig_);
+        doneCurrent();
+    }
     update();
 }
 

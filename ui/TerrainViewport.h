@@ -12,8 +12,9 @@
 #include <memory>
 
 namespace strata::render {
+class ColourConfig;
 class MeshPreviewRenderer; // behind a pointer: its header brings libepoxy, which must precede Qt's GL headers
-}
+} // namespace strata::render
 
 namespace strata::ui {
 
@@ -28,6 +29,8 @@ public:
     const CameraSettings& camera() const { return camera_; }
     void setLight(const LightSettings& light);
     void setColour(const ColourSettings& colour);
+    // The OCIO config the final pass uses (MainWindow loads it once for the viewport and the textures).
+    void setColourConfig(std::shared_ptr<const render::ColourConfig> config);
     void setDebugView(DebugView view);
     DebugView debugView() const { return debug_; }
     // Targets the mesh's bounds (the grid's when there is no mesh).
@@ -62,6 +65,7 @@ private:
     bool glReady_ = false;
     QString glError_;
     QString lastColourError_;
+    std::shared_ptr<const render::ColourConfig> colourConfig_;
     CameraSettings camera_;
     LightSettings light_;
     ColourSettings colour_;
