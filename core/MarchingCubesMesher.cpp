@@ -87,6 +87,7 @@ struct FieldView {
     }
 
     glm::vec3 halfInverseSpacing; // central differences multiply, never divide (divss is slow)
+    bool midpoint;                // vertices at edge midpoints (the seed's figure 11 a/b)
 
     // Central differences inside, one-sided on the boundary, per world unit.
     glm::vec3 gradient(int i, int j, int k) const
@@ -123,7 +124,7 @@ uint32_t makeVertex(const FieldView& f, BlockWork& b, const glm::ivec3& p, int a
     const size_t i0 = f.index(p.x, p.y, p.z);
     const size_t i1 = i0 + f.stride[size_t(axis)];
     const float f0 = f.v[i0], f1 = f.v[i1];
-    const float t = f0 / (f0 - f1); // signs differ, so f0 != f1
+    const float t = f.midpoint ? 0.5f : f0 / (f0 - f1); // signs differ, so f0 != f1
     glm::vec3 offset(0.0f);
     offset[axis] = t;
     glm::ivec3 q = p;
@@ -388,7 +389,7 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
     const FieldView f{field.values.data(), g.points,
                       g.cells(),           g.origin,
                       g.spacing,           {1, size_t(g.points.x), size_t(g.points.x) * size_t(g.points.y)},
-                      0.5f / g.spacing};
+                      0.5f / g.spacing,    options.interpolation == MeshInterpolation::Midpoint};
     const int bc = std::max(1, options.blockCells);
     const glm::ivec3 nb = (f.cells + bc - 1) / bc;
     const size_t blockCount = size_t(nb.x) * size_t(nb.y) * size_t(nb.z);

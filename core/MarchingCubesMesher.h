@@ -12,6 +12,7 @@
 // touches no fresh pages (a first touch costs ~10 us per 4 KiB page on the reference machine).
 
 #include "Mesh.h"
+#include "ProjectSettings.h"
 #include "ParallelFor.h"
 #include "ScalarField.h"
 
@@ -23,6 +24,7 @@ struct MeshOptions {
     int threads = 0;                    // 0: one per hardware thread
     int blockCells = 48;                // cells per block side (the project's voxelsPerBlock)
     const CancelFlag* cancel = nullptr; // when set during meshing, the result is an empty mesh
+    MeshInterpolation interpolation = MeshInterpolation::Linear;
 };
 
 struct MeshStats {

@@ -12,6 +12,8 @@ constexpr std::string_view kPresetNames[] = {"sphere", "torus", "cascades", "ter
 constexpr std::string_view kTargetNames[] = {"warp", "density"};
 constexpr std::string_view kTechniqueNames[] = {"colour", "normal",    "offset",           "offsetLimited",
                                                 "steep",  "occlusion", "occlusionShadowed"};
+constexpr std::string_view kInterpolationNames[] = {"linear", "midpoint"};
+constexpr std::string_view kNormalsNames[] = {"gradient", "face"};
 constexpr std::string_view kViewModeNames[] = {"terrain", "materials"};
 constexpr std::string_view kDebugViewNames[] = {"shaded", "normals", "ao", "triplanarWeights"};
 
@@ -122,6 +124,12 @@ std::span<const ProjectParam> projectParams()
         STRATA_VEC3(P, "grid.boundsMax", grid.boundsMax, 1.5, 4, 1.5, -1e4, 1e4, 0.1, kAll,
                     "upper corner of the volume (world units)"),
 
+        // --- mesh (the seed's figure 11)
+        STRATA_ENUM(P, "mesh.interpolation", mesh.interpolation, MeshInterpolation, kInterpolationNames,
+                    "linear", kAll, "vertex on a crossed edge: linear interpolation of the density, or the midpoint"),
+        STRATA_ENUM(P, "mesh.normals", mesh.normals, MeshNormals, kNormalsNames, "gradient", kAll,
+                    "shading normals: the density gradient, or each triangle's face normal"),
+
         // --- ambient occlusion (Geiss: rays through the density)
         STRATA_INT(P, "ao.rays", ao.rays, 32, 1, 256, 4, 64, kAll, "rays per vertex"),
         STRATA_FLOAT(P, "ao.shortRange", ao.shortRange, 6, 0, 64, 0, 16, 0.5, kAll,
@@ -178,6 +186,10 @@ std::span<const ProjectParam> projectParams()
                      "sun intensity (scene-linear)"),
         STRATA_VEC3(P, "light.colour", light.colour, 1, 0.96, 0.9, 0, 100, 0.01, kAll,
                     "sun colour (linear Rec.709)"),
+        STRATA_FLOAT(P, "light.skyIntensity", light.skyIntensity, 1, 0, 1000, 0, 4, 0.05, kAll,
+                     "sky ambient light (scene-linear), scaled by the ambient occlusion"),
+        STRATA_FLOAT(P, "light.fogDensity", light.fogDensity, 0.02, 0, 10, 0, 0.3, 0.005, kAll,
+                     "distance fog per world unit, towards the sky colour; 0: no fog"),
 
         // --- colour management
         STRATA_TEXT(P, String, "colour.display", colour.display, "sRGB", "OCIO display"),

@@ -13,6 +13,7 @@ namespace strata {
 struct Project {
     DensitySettings density;
     GridSettings grid;
+    MeshSettings mesh;
     AoSettings ao;
     MaterialSettings material;
     std::vector<TextureSet> textureSets;

@@ -19,6 +19,17 @@ struct GridSettings {
     bool operator==(const GridSettings&) const = default;
 };
 
+// How the mesher places vertices and the shader takes normals: the seed's figure 11 as three settings,
+// (a) midpoint + face normals, (b) midpoint + gradient normals, (c) linear + gradient normals (default).
+enum class MeshInterpolation : int { Linear = 0, Midpoint = 1 };
+enum class MeshNormals : int { Gradient = 0, Face = 1 };
+
+struct MeshSettings {
+    MeshInterpolation interpolation{};
+    MeshNormals normals{};
+    bool operator==(const MeshSettings&) const = default;
+};
+
 struct AoSettings {
     int rays{};
     float shortRange{}; // voxels
@@ -91,6 +102,8 @@ struct LightSettings {
     float elevation{}; // degrees above the horizon
     float intensity{};
     glm::vec3 colour{};
+    float skyIntensity{}; // the sky's ambient light, scaled by the vertex AO
+    float fogDensity{};   // per world unit; 0: no fog
     bool operator==(const LightSettings&) const = default;
 };
 

@@ -26,7 +26,7 @@ bool TerrainBuilder::buildMesh(const Project& project, Mesh& out, TerrainBuildSt
     if (cancelled(cancel)) return false;
 
     t0 = std::chrono::steady_clock::now();
-    const MeshStats ms = mesher_.meshInto(field_, {threads, project.grid.voxelsPerBlock, cancel}, out);
+    const MeshStats ms = mesher_.meshInto(field_, {threads, project.grid.voxelsPerBlock, cancel, project.mesh.interpolation}, out);
     stats.meshMs = msSince(t0);
     stats.blocks = ms.blocks;
     return !cancelled(cancel);

@@ -85,6 +85,36 @@ TEST(MarchingCubesMesher, SphereIsAClosedManifoldOnTheSurface)
     }
 }
 
+TEST(MarchingCubesMesher, MidpointInterpolationPutsVerticesHalfwayAlongEdges)
+{
+    // The seed's figure 11 (a, b): the same triangles as linear interpolation, every vertex at the middle
+    // of its edge, so the sphere is visibly terraced (errors up to half a voxel instead of ~0).
+    const ScalarField f = sphere(40);
+    MarchingCubesMesher mesher;
+    const Mesh linear = mesher.mesh(f, {1, 16});
+    MeshOptions options{1, 16};
+    options.interpolation = MeshInterpolation::Midpoint;
+    const Mesh midpoint = mesher.mesh(f, options);
+    ASSERT_EQ(midpoint.triangleCount(), linear.triangleCount());
+    EXPECT_EQ(test::topology(midpoint).eulerCharacteristic, 2);
+    const glm::vec3 lo = f.geometry.origin, h = f.geometry.spacing;
+    float worst = 0;
+    for (const glm::vec3& p : midpoint.positions) {
+        const glm::vec3 cell = (p - lo) / h;
+        // Exactly one coordinate sits at .5, the other two on grid points.
+        int halves = 0;
+        for (int a = 0; a < 3; ++a) {
+            const float frac = cell[a] - std::floor(cell[a]);
+            if (std::abs(frac - 0.5f) < 1e-3f) ++halves;
+            else ASSERT_TRUE(frac < 1e-3f || frac > 1 - 1e-3f) << "off-grid coordinate " << cell[a];
+        }
+        ASSERT_EQ(halves, 1);
+        worst = std::max(worst, std::abs(glm::length(p) - kRadius));
+    }
+    EXPECT_GT(worst, 0.3f * h.x) << "midpoints must differ visibly from the linear surface";
+    EXPECT_LT(worst, 0.51f * h.x * std::sqrt(3.0f));
+}
+
 TEST(MarchingCubesMesher, TorusHasEulerCharacteristicZero)
 {
     MarchingCubesMesher mesher;
