@@ -9,16 +9,9 @@
 
 namespace strata {
 namespace {
-// Sample counts per ray, as in the GPU Gems 3 chapter's order of magnitude: enough short-range samples
-// that a crease one voxel wide is seen, few long-range ones because they evaluate the full function.
-constexpr int kShortSamples = 8;
-constexpr int kLongSamples = 4;
-// Rays start half a voxel off the surface so a vertex does not occlude itself.
-constexpr float kStartOffsetVoxels = 0.5f;
-// Long-range samples read the field at every 4th sample per axis: 64 times smaller, so it stays in cache
-// where full-resolution samples a world unit away are cache misses; detail under 4 voxels matters
-// little to occlusion from that far.
-constexpr int kLongRangeStride = 4;
+constexpr int kShortSamples = AoRayPlan::kShortSamples;
+constexpr int kLongSamples = AoRayPlan::kLongSamples;
+constexpr int kLongRangeStride = AoRayPlan::kLongRangeStride;
 
 ScalarField subsample(const ScalarField& f, int stride)
 {
@@ -34,6 +27,15 @@ ScalarField subsample(const ScalarField& f, int stride)
     return c;
 }
 } // namespace
+
+AoRayPlan aoRayPlan(const AoSettings& s, float voxel)
+{
+    AoRayPlan plan;
+    plan.start = AoRayPlan::kStartOffsetVoxels * voxel;
+    plan.shortReach = std::max(s.shortRange * voxel, plan.start);
+    plan.longReach = std::max(s.longRange, plan.shortReach);
+    return plan;
+}
 
 std::vector<glm::vec3> aoDirections(int n)
 {
@@ -57,9 +59,8 @@ void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& dens
     const std::vector<glm::vec3> dirs = aoDirections(s.rays);
     const float voxel =
         std::min({field.geometry.spacing.x, field.geometry.spacing.y, field.geometry.spacing.z});
-    const float start = kStartOffsetVoxels * voxel;
-    const float shortReach = std::max(s.shortRange * voxel, start);
-    const float longReach = std::max(s.longRange, shortReach);
+    const AoRayPlan plan = aoRayPlan(s, voxel);
+    const float start = plan.start, shortReach = plan.shortReach, longReach = plan.longReach;
     const ScalarField coarse = subsample(field, kLongRangeStride);
     constexpr size_t kChunk = 1024;
     const size_t chunks = (mesh.vertexCount() + kChunk - 1) / kChunk;

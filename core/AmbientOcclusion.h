@@ -20,6 +20,26 @@
 
 namespace strata {
 
+// Where a ray samples, shared by the CPU and the GPU paths: kShortSamples evenly over (start, shortReach]
+// and kLongSamples evenly over (shortReach, longReach], in world units.
+struct AoRayPlan {
+    // Sample counts per ray, as in the GPU Gems 3 chapter's order of magnitude: enough short-range
+    // samples that a crease one voxel wide is seen, few long-range ones because they are costly.
+    static constexpr int kShortSamples = 8;
+    static constexpr int kLongSamples = 4;
+    // Rays start half a voxel off the surface so a vertex does not occlude itself.
+    static constexpr float kStartOffsetVoxels = 0.5f;
+    // Long-range samples read the field at every 4th sample per axis: 64 times smaller, so it stays in
+    // cache where full-resolution samples a world unit away are cache misses; detail under 4 voxels
+    // matters little to occlusion from that far.
+    static constexpr int kLongRangeStride = 4;
+    float start = 0;
+    float shortReach = 0;
+    float longReach = 0;
+};
+// `voxel`: the smallest grid spacing.
+AoRayPlan aoRayPlan(const AoSettings& settings, float voxel);
+
 // n directions on the unit sphere by the Fibonacci lattice (well spread for any n, deterministic).
 std::vector<glm::vec3> aoDirections(int n);
 

@@ -12,8 +12,8 @@
 // touches no fresh pages (a first touch costs ~10 us per 4 KiB page on the reference machine).
 
 #include "Mesh.h"
-#include "ProjectSettings.h"
 #include "ParallelFor.h"
+#include "ProjectSettings.h"
 #include "ScalarField.h"
 
 #include <memory>

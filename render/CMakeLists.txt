@@ -2,11 +2,14 @@
 # they are given. GL through libepoxy; no Qt GUI or widget headers (it must run headless through EGL).
 add_library(strata_render STATIC
   ColourConfig.cpp
+  GpuDensity.cpp
+  GpuTerrainMesher.cpp
   HeadlessGlContext.cpp
   MeshPreviewRenderer.cpp
   OcioDisplayPass.cpp
   OffscreenRender.cpp
   ShaderProgram.cpp
+  TextureUpload.cpp
 )
 target_include_directories(strata_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Debian's OpenColorIO 2.1 CMake package is broken: pkg-config (DESIGN.md).
@@ -17,6 +20,6 @@ target_link_libraries(strata_render PUBLIC strata_core strata_shaders strata_res
 # Image files through OpenImageIO, apart from strata_render so that binaries which write no images do not
 # load OpenImageIO (DESIGN.md: ~0.4 s of start-up). Debian's OIIO CMake package is broken: pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
-add_library(strata_image STATIC ImageFile.cpp TextureImage.cpp TextureUpload.cpp)
+add_library(strata_image STATIC ImageFile.cpp TextureImage.cpp)
 target_include_directories(strata_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_image PUBLIC strata_render PRIVATE PkgConfig::OIIO PkgConfig::OCIO strata_warnings)

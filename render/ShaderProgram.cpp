@@ -154,4 +154,35 @@ bool ShaderProgram::build(const std::string& vertexName, const ShaderSource& fs,
     return true;
 }
 
+bool ShaderProgram::buildCompute(const std::string& computeName, const std::string& defines)
+{
+    release();
+    error_.clear();
+    ShaderSource cs = loadShaderSource(computeName, error_);
+    if (!error_.empty()) return false;
+    if (!defines.empty()) {
+        // After the #version line and before the "#line 2 0" that follows it, so logs keep their lines.
+        const size_t eol = cs.text.find('\n');
+        if (eol != std::string::npos) cs.text.insert(eol + 1, defines + (defines.back() == '\n' ? "" : "\n"));
+    }
+    const GLuint c = compile(GL_COMPUTE_SHADER, cs, computeName, error_);
+    if (!c) return false;
+    const GLuint p = glCreateProgram();
+    glAttachShader(p, c);
+    glLinkProgram(p);
+    glDeleteShader(c);
+    GLint ok = 0, length = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        glGetProgramiv(p, GL_INFO_LOG_LENGTH, &length);
+        std::string log(size_t(std::max(length, 1)), '\0');
+        glGetProgramInfoLog(p, length, nullptr, log.data());
+        error_ = computeName + ": link failed:\n" + log.c_str();
+        glDeleteProgram(p);
+        return false;
+    }
+    program_ = p;
+    return true;
+}
+
 } // namespace strata::render

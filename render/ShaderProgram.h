@@ -32,6 +32,8 @@ public:
     bool build(const std::string& vertexName, const std::string& fragmentName);
     // The same with a fragment source made at run time (named for messages), e.g. with OCIO's GLSL.
     bool build(const std::string& vertexName, const ShaderSource& fragment, const std::string& fragmentName);
+    // Builds a compute program; `defines` (lines of #define) go right after #version.
+    bool buildCompute(const std::string& computeName, const std::string& defines = {});
     void release();
 
     GLuint id() const { return program_; }

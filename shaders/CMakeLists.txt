@@ -9,6 +9,8 @@ qt_add_resources(strata_shaders "shaders"
     background.vert
     colour.glsl
     density.glsl
+    density_gpu.glsl
+    density_probe.comp
     density_uniforms.glsl
     display.frag
     display_ocio.frag
@@ -16,4 +18,11 @@ qt_add_resources(strata_shaders "shaders"
     fullscreen.vert
     mesh_preview.frag
     mesh_preview.vert
+    mc_common.glsl
+    mc_coarse.comp
+    mc_density.comp
+    mc_dispatch.comp
+    mc_edges.comp
+    mc_triangles.comp
+    mc_vertices.comp
 )

@@ -83,3 +83,9 @@ add_test(NAME gui.OpenGLTooOld
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:strata_gui_tests> anOldOpenGLIsNamedInsteadOfCrashing)
 set_tests_properties(gui.OpenGLTooOld PROPERTIES TIMEOUT 120
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0;MESA_GL_VERSION_OVERRIDE=3.3")
+
+# GPU marching cubes against the CPU mesher, headless (llvmpipe here).
+add_executable(strata_gpu_terrain_tests render/GpuTerrainTest.cpp)
+target_link_libraries(strata_gpu_terrain_tests PRIVATE strata_render GTest::gtest GTest::gtest_main)
+target_compile_definitions(strata_gpu_terrain_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(strata_gpu_terrain_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")

@@ -105,8 +105,10 @@ TEST(MarchingCubesMesher, MidpointInterpolationPutsVerticesHalfwayAlongEdges)
         int halves = 0;
         for (int a = 0; a < 3; ++a) {
             const float frac = cell[a] - std::floor(cell[a]);
-            if (std::abs(frac - 0.5f) < 1e-3f) ++halves;
-            else ASSERT_TRUE(frac < 1e-3f || frac > 1 - 1e-3f) << "off-grid coordinate " << cell[a];
+            if (std::abs(frac - 0.5f) < 1e-3f)
+                ++halves;
+            else
+                ASSERT_TRUE(frac < 1e-3f || frac > 1 - 1e-3f) << "off-grid coordinate " << cell[a];
         }
         ASSERT_EQ(halves, 1);
         worst = std::max(worst, std::abs(glm::length(p) - kRadius));

@@ -1,0 +1,40 @@
+#pragma once
+// The density function's inputs on the GPU: the parameters as a std140 uniform buffer and the project's
+// noise volumes as a storage buffer (density_gpu.glsl filters them as NoiseVolumes does on the CPU).
+// Programs that include shaders/density_gpu.glsl read them after bind().
+
+#include "DensitySettings.h"
+#include "DensityUniforms.h"
+
+#include <epoxy/gl.h>
+
+#include <array>
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+namespace strata::render {
+
+class GpuDensity {
+public:
+    // The uniform and storage buffer bindings density_gpu.glsl declares.
+    static constexpr GLuint kUniformBinding = 0;
+    static constexpr GLuint kNoiseBinding = 0;
+
+    // With a context current; regenerates the noise only when the seed changes.
+    void update(const DensitySettings& settings);
+    void bind() const;
+    void release();
+
+private:
+    GLuint uniformBuffer_ = 0;
+    GLuint noise_ = 0;
+    int seed_ = -1;
+};
+
+// The density at each point, evaluated on the GPU with the context current (shaders/density_probe.comp);
+// empty with `error` set when the program cannot be built.
+std::vector<float> evaluateDensityOnGpu(const DensitySettings& settings, const std::vector<glm::vec3>& points,
+                                        std::string& error);
+
+} // namespace strata::render

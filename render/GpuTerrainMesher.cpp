@@ -1,0 +1,688 @@
+#include "GpuTerrainMesher.h"
+
+#include "AmbientOcclusion.h"
+#include "MarchingCubesTables.h"
+#include "TerrainVertex.h"
+
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace strata::render {
+namespace {
+
+constexpr int kGroupSize = 256; // local_size_x of the passes over points and cells
+// Storage buffer bindings of the passes (0 is the noise, GpuDensity), the tables' uniform binding.
+// The vertex pass reads the occlusion directions and the coarse field at the edge table's and the
+// indices' bindings (GL 4.3 promises 8).
+constexpr GLuint kJobsBinding = 1, kCountersBinding = 2, kFieldBinding = 3, kVertexListBinding = 4,
+                 kVerticesBinding = 5, kEdgeVertexBinding = 6, kAoBinding = 6, kIndicesBinding = 7,
+                 kCoarseBinding = 7;
+// mc_common.glsl's VertexList block: a count, the dispatch's group counts (a uvec3, at 16), the list (at 32).
+constexpr GLintptr kVertexDispatchOffset = 16;
+constexpr size_t kVertexListHeader = 32, kVertexListItem = 16;
+constexpr GLuint kTablesBinding = 1;
+constexpr size_t kCounterStride = 4; // uints per block in the counters buffer
+
+// shaders/mc_triangles.comp's MarchingCubesTables block, std140.
+struct GpuTables {
+    uint32_t cases[256][4];
+    int32_t cornerOffset[8][4];
+    int32_t cellEdge[12][4];
+};
+
+struct GpuJob {
+    int32_t firstPoint[4];
+    uint32_t pool[4];
+};
+
+struct IndirectCommand {
+    uint32_t count, instanceCount, firstIndex, baseVertex, baseInstance;
+};
+
+GLuint groups(int extent, int jobs)
+{
+    const size_t items = size_t(extent) * size_t(extent) * size_t(extent) * size_t(jobs);
+    return GLuint((items + kGroupSize - 1) / kGroupSize);
+}
+
+uint64_t fnv1a(uint64_t h, const void* data, size_t size)
+{
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 0x100000001b3ull;
+    return h;
+}
+
+template <class T> uint64_t hashValue(uint64_t h, const T& value)
+{
+    return fnv1a(h, &value, sizeof(value));
+}
+
+GLuint makeBuffer()
+{
+    GLuint b = 0;
+    glGenBuffers(1, &b);
+    return b;
+}
+
+void deleteBuffer(GLuint& b)
+{
+    if (b) glDeleteBuffers(1, &b);
+    b = 0;
+}
+
+} // namespace
+
+GpuTerrainMesher::GpuTerrainMesher() = default;
+GpuTerrainMesher::~GpuTerrainMesher() = default; // GL objects need release() with a context
+
+bool GpuTerrainMesher::initialize()
+{
+    error_.clear();
+    if (epoxy_gl_version() < 43) {
+        error_ = "GPU marching cubes needs OpenGL 4.3 compute shaders";
+        return false;
+    }
+    for (auto [program, name] :
+         {std::pair{&densityPass_, "mc_density.comp"}, std::pair{&coarsePass_, "mc_coarse.comp"},
+          std::pair{&edgePass_, "mc_edges.comp"}, std::pair{&dispatchPass_, "mc_dispatch.comp"},
+          std::pair{&vertexPass_, "mc_vertices.comp"}, std::pair{&trianglePass_, "mc_triangles.comp"}}) {
+        if (!program->buildCompute(name)) {
+            error_ = program->error();
+            return false;
+        }
+    }
+    GpuTables t{};
+    for (int c = 0; c < 256; ++c) {
+        uint64_t edges = ~uint64_t(0);
+        for (int k = 0; k < mc::kTables.triangleCount[size_t(c)] * 3; ++k) {
+            edges &= ~(uint64_t(15) << (4 * k));
+            edges |= uint64_t(mc::kTables.triangles[size_t(c)][size_t(k)]) << (4 * k);
+        }
+        t.cases[c][0] = uint32_t(edges);
+        t.cases[c][1] = uint32_t(edges >> 32);
+        t.cases[c][2] = mc::kTables.triangleCount[size_t(c)];
+    }
+    for (int i = 0; i < 8; ++i)
+        for (int a = 0; a < 3; ++a) t.cornerOffset[i][a] = mc::kCornerOffset[size_t(i)][size_t(a)];
+    for (int e = 0; e < 12; ++e) {
+        const mc::CellEdge& ce = mc::kCellEdge[size_t(e)];
+        t.cellEdge[e][0] = ce.dx;
+        t.cellEdge[e][1] = ce.dy;
+        t.cellEdge[e][2] = ce.dz;
+        t.cellEdge[e][3] = ce.axis;
+    }
+    tables_ = makeBuffer();
+    glBindBuffer(GL_UNIFORM_BUFFER, tables_);
+    glBufferData(GL_UNIFORM_BUFFER, sizeof(t), &t, GL_STATIC_DRAW);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
+    field_ = makeBuffer();
+    coarse_ = makeBuffer();
+    vertexList_ = makeBuffer();
+    const std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    softwareRenderer_ =
+        renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+    aoDirections_ = makeBuffer();
+    jobs_ = makeBuffer();
+    counters_ = makeBuffer();
+    edgeVertex_ = makeBuffer();
+    commands_ = makeBuffer();
+    glGenVertexArrays(1, &vao_);
+    configureTerrainVertexArray(vao_);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
+        error_ = "OpenGL error " + std::to_string(e) + " while setting up GPU marching cubes";
+        return false;
+    }
+    return true;
+}
+
+glm::vec3 GpuTerrainMesher::boundsMax() const
+{
+    return geometry_.position(geometry_.points.x - 1, geometry_.points.y - 1, geometry_.points.z - 1);
+}
+
+bool GpuTerrainMesher::longRangeFromFunction() const
+{
+    using L = Limits::LongRange;
+    return limits_.longRange == L::Function || (limits_.longRange == L::Auto && !softwareRenderer_);
+}
+
+glm::ivec3 GpuTerrainMesher::blockCoord(int block) const
+{
+    return {block % blocks_.x, (block / blocks_.x) % blocks_.y, block / (blocks_.x * blocks_.y)};
+}
+
+bool GpuTerrainMesher::configure(const Project& project)
+{
+    geometry_ = GridGeometry::fromSettings(project.grid);
+    blocks_ = {project.grid.blocksX, project.grid.blocksY, project.grid.blocksZ};
+    cells_ = project.grid.voxelsPerBlock;
+    ao_ = project.ao;
+    midpoint_ = project.mesh.interpolation == MeshInterpolation::Midpoint;
+    const int blockCount = blocks_.x * blocks_.y * blocks_.z;
+    const size_t perBlock = size_t(cells_ + 1) * (cells_ + 1) * (cells_ + 1) * 3 * sizeof(uint32_t);
+    batch_ = int(std::clamp<size_t>(limits_.scratchBytes / perBlock, 1, size_t(blockCount)));
+    if (limits_.maxBatchBlocks > 0) batch_ = std::min(batch_, limits_.maxBatchBlocks);
+
+    const size_t fieldBytes = geometry_.pointCount() * sizeof(float);
+    GLint64 maxBlock = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+    if (fieldBytes > size_t(maxBlock)) {
+        error_ = "the grid's " + std::to_string(fieldBytes >> 20) +
+                 " MiB of density samples exceed this "
+                 "driver's largest storage buffer (" +
+                 std::to_string(maxBlock >> 20) + " MiB)";
+        return false;
+    }
+    if (fieldBytes != fieldBytes_) {
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, field_);
+        glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(fieldBytes), nullptr, GL_DYNAMIC_COPY);
+        fieldBytes_ = fieldBytes;
+    }
+    density_.update(project.density);
+
+    constexpr int stride = AoRayPlan::kLongRangeStride;
+    coarseGeometry_ = geometry_;
+    coarseGeometry_.points = (geometry_.points - 1) / stride + 1;
+    coarseGeometry_.spacing = geometry_.spacing * float(stride); // as core's subsample() rounds it
+    const size_t coarseBytes = coarseGeometry_.pointCount() * sizeof(float);
+    if (coarseBytes != coarseBytes_) {
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, coarse_);
+        glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(coarseBytes), nullptr, GL_DYNAMIC_COPY);
+        coarseBytes_ = coarseBytes;
+    }
+
+    std::vector<glm::vec4> dirs;
+    for (const glm::vec3& d : aoDirections(std::max(ao_.rays, 1))) dirs.emplace_back(d, 0.0f);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, aoDirections_);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(dirs.size() * sizeof(glm::vec4)), dirs.data(),
+                 GL_STATIC_DRAW);
+    const size_t edgeBytes = size_t(batch_) * perBlock;
+    if (edgeBytes != edgeVertexBytes_) {
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, edgeVertex_);
+        glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(edgeBytes), nullptr, GL_DYNAMIC_COPY);
+        edgeVertexBytes_ = edgeBytes;
+    }
+    const size_t counterBytes = size_t(blockCount) * kCounterStride * sizeof(uint32_t);
+    if (counterBytes != countersBytes_) {
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, counters_);
+        glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(counterBytes), nullptr, GL_DYNAMIC_READ);
+        countersBytes_ = counterBytes;
+    }
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, jobs_);
+    // Density batches take every changed block at once (they need no scratch).
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(size_t(blockCount) * sizeof(GpuJob)), nullptr,
+                 GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    return true;
+}
+
+int GpuTerrainMesher::request(const Project& project)
+{
+    if (!vao_) return 0;
+    const glm::ivec3 oldBlocks = blocks_;
+    const int oldCells = cells_;
+    const bool sameLayout =
+        project.grid.voxelsPerBlock == oldCells &&
+        glm::ivec3(project.grid.blocksX, project.grid.blocksY, project.grid.blocksZ) == oldBlocks &&
+        !state_.empty();
+    // Everything a block's samples depend on, and everything its triangles depend on. The density
+    // function is global: an edit of it changes every block.
+    const DensityUniforms uniforms = makeDensityUniforms(project.density);
+    uint64_t fieldCommon = 0xcbf29ce484222325ull;
+    fieldCommon = hashValue(fieldCommon, uniforms);
+    fieldCommon = hashValue(fieldCommon, project.density.seed);
+    fieldCommon = hashValue(fieldCommon, project.grid);
+    uint64_t meshCommon = hashValue(fieldCommon, project.ao);
+    meshCommon = hashValue(meshCommon, project.mesh.interpolation);
+    const int blockCount = project.grid.blocksX * project.grid.blocksY * project.grid.blocksZ;
+    std::vector<uint64_t> keys(static_cast<size_t>(blockCount)), fieldKeys(static_cast<size_t>(blockCount));
+    for (int b = 0; b < blockCount; ++b) {
+        keys[size_t(b)] = hashValue(meshCommon, b);
+        fieldKeys[size_t(b)] = hashValue(fieldCommon, b);
+    }
+
+    if (build_.active && build_.keys == keys) return int(build_.rebuilt.size());
+    if (build_.fence) glDeleteSync(build_.fence);
+    build_ = Build{};
+    if (!configure(project)) return -1;
+    if (!sameLayout) {
+        state_.assign(size_t(blockCount), BlockState{});
+        fieldKeys_.assign(size_t(blockCount), 0);
+    }
+
+    std::vector<int> dirty;
+    for (int b = 0; b < blockCount; ++b) {
+        if (state_[size_t(b)].key == keys[size_t(b)]) continue;
+        dirty.push_back(b);
+        if (fieldKeys_[size_t(b)] != fieldKeys[size_t(b)]) {
+            build_.densityQueue.push_back(b);
+            fieldKeys_[size_t(b)] = fieldKeys[size_t(b)]; // once dispatched, the samples are the new ones
+        }
+    }
+    if (dirty.empty()) return 0;
+
+    build_.sampled = int(build_.densityQueue.size());
+    build_.active = true;
+    build_.start = std::chrono::steady_clock::now();
+    build_.keys = std::move(keys);
+    build_.queue = dirty;
+    build_.rebuilt = dirty;
+    std::vector<uint32_t> vertexNeed(static_cast<size_t>(blockCount)),
+        indexNeed(static_cast<size_t>(blockCount));
+    std::vector<bool> copy(size_t(blockCount), true);
+    const auto fresh = uint32_t(limits_.initialVerticesPerFace * float((cells_ + 1) * (cells_ + 1)));
+    for (int b = 0; b < blockCount; ++b) {
+        const BlockState& s = state_[size_t(b)];
+        vertexNeed[size_t(b)] = s.vertices;
+        indexNeed[size_t(b)] = s.indices;
+    }
+    for (int b : dirty) {
+        const BlockState& s = state_[size_t(b)];
+        copy[size_t(b)] = false;
+        // An edit changes a block's mesh a little: room for a quarter more than it had.
+        const bool seen = s.key != 0;
+        vertexNeed[size_t(b)] = seen ? s.vertices + s.vertices / 4 + 256 : fresh;
+        indexNeed[size_t(b)] = seen ? s.indices + s.indices / 4 + 1536 : fresh * 6;
+    }
+    std::vector<Range> frontRanges(static_cast<size_t>(blockCount));
+    for (int b = 0; b < blockCount; ++b) frontRanges[size_t(b)] = state_[size_t(b)].range;
+    layoutBackPool(vertexNeed, indexNeed, &front_, &frontRanges, copy);
+    return int(dirty.size());
+}
+
+void GpuTerrainMesher::rebuildBlock(int block)
+{
+    if (build_.active || block < 0 || size_t(block) >= state_.size()) return;
+    const size_t n = state_.size();
+    build_ = Build{};
+    build_.active = true;
+    build_.start = std::chrono::steady_clock::now();
+    build_.keys.resize(n);
+    std::vector<uint32_t> vertexNeed(n), indexNeed(n);
+    std::vector<Range> frontRanges(n);
+    std::vector<bool> copy(n, true);
+    for (size_t b = 0; b < n; ++b) {
+        build_.keys[b] = state_[b].key;
+        vertexNeed[b] = state_[b].vertices;
+        indexNeed[b] = state_[b].indices;
+        frontRanges[b] = state_[b].range;
+    }
+    copy[size_t(block)] = false;
+    vertexNeed[size_t(block)] += vertexNeed[size_t(block)] / 4 + 256;
+    indexNeed[size_t(block)] += indexNeed[size_t(block)] / 4 + 1536;
+    build_.queue = {block};
+    build_.rebuilt = {block};
+    layoutBackPool(vertexNeed, indexNeed, &front_, &frontRanges, copy);
+}
+
+void GpuTerrainMesher::layoutBackPool(const std::vector<uint32_t>& vertexNeed,
+                                      const std::vector<uint32_t>& indexNeed, const Pool* source,
+                                      const std::vector<Range>* sourceRanges, const std::vector<bool>& copy)
+{
+    const size_t n = vertexNeed.size();
+    build_.ranges.assign(n, Range{});
+    size_t vertices = 0, indices = 0;
+    for (size_t b = 0; b < n; ++b) {
+        Range& r = build_.ranges[b];
+        r.firstVertex = uint32_t(vertices);
+        r.vertexCapacity = vertexNeed[b];
+        r.firstIndex = uint32_t(indices);
+        r.indexCapacity = indexNeed[b];
+        vertices += vertexNeed[b];
+        indices += indexNeed[b];
+    }
+    // Copying from the back pool into itself would overlap: a grown layout always gets new buffers.
+    Pool old{};
+    if (source == &back_ || back_.vertexCapacity < vertices || back_.indexCapacity < indices) {
+        old = back_;
+        back_ = Pool{};
+        back_.vertexCapacity = std::max<size_t>(vertices + vertices / 8, 1);
+        back_.indexCapacity = std::max<size_t>(indices + indices / 8, 1);
+        back_.vertices = makeBuffer();
+        glBindBuffer(GL_COPY_WRITE_BUFFER, back_.vertices);
+        glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(back_.vertexCapacity * sizeof(TerrainVertex)), nullptr,
+                     GL_DYNAMIC_COPY);
+        back_.indices = makeBuffer();
+        glBindBuffer(GL_COPY_WRITE_BUFFER, back_.indices);
+        glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(back_.indexCapacity * sizeof(uint32_t)), nullptr,
+                     GL_DYNAMIC_COPY);
+    }
+    const Pool& from = source == &back_ ? old : *source;
+    if (from.vertices) {
+        for (size_t b = 0; b < n; ++b) {
+            if (!copy[b]) continue;
+            const Range& s = (*sourceRanges)[b];
+            const Range& d = build_.ranges[b];
+            if (vertexNeed[b] > 0) {
+                glBindBuffer(GL_COPY_READ_BUFFER, from.vertices);
+                glBindBuffer(GL_COPY_WRITE_BUFFER, back_.vertices);
+                glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER,
+                                    GLintptr(s.firstVertex) * GLintptr(sizeof(TerrainVertex)),
+                                    GLintptr(d.firstVertex) * GLintptr(sizeof(TerrainVertex)),
+                                    GLsizeiptr(vertexNeed[b]) * GLsizeiptr(sizeof(TerrainVertex)));
+            }
+            if (indexNeed[b] > 0) {
+                glBindBuffer(GL_COPY_READ_BUFFER, from.indices);
+                glBindBuffer(GL_COPY_WRITE_BUFFER, back_.indices);
+                glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER,
+                                    GLintptr(s.firstIndex) * GLintptr(sizeof(uint32_t)),
+                                    GLintptr(d.firstIndex) * GLintptr(sizeof(uint32_t)),
+                                    GLsizeiptr(indexNeed[b]) * GLsizeiptr(sizeof(uint32_t)));
+            }
+        }
+    }
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
+    releasePool(old);
+}
+
+void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densityPass)
+{
+    const int k = int(blocks.size());
+    std::vector<GpuJob> jobs(static_cast<size_t>(k));
+    const uint32_t zero[kCounterStride] = {};
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counters_);
+    for (int i = 0; i < k; ++i) {
+        const int b = blocks[size_t(i)];
+        const glm::ivec3 first = blockCoord(b) * cells_;
+        const Range& r = build_.ranges[size_t(b)];
+        jobs[size_t(i)] = {{first.x, first.y, first.z, b},
+                           {r.firstVertex, r.vertexCapacity, r.firstIndex, r.indexCapacity}};
+        if (!densityPass)
+            glBufferSubData(GL_SHADER_STORAGE_BUFFER, GLintptr(size_t(b) * sizeof(zero)), sizeof(zero), zero);
+    }
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, jobs_);
+    glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(jobs.size() * sizeof(GpuJob)), jobs.data());
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+
+    density_.bind();
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJobsBinding, jobs_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCountersBinding, counters_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kFieldBinding, field_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVerticesBinding, back_.vertices);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeVertexBinding, edgeVertex_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kIndicesBinding, back_.indices);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kTablesBinding, tables_);
+
+    auto run = [&](const ShaderProgram& p, int extent) {
+        glUseProgram(p.id());
+        glUniform3iv(p.uniform("u_points"), 1, &geometry_.points.x);
+        glUniform3fv(p.uniform("u_gridOrigin"), 1, &geometry_.origin.x);
+        glUniform3fv(p.uniform("u_gridSpacing"), 1, &geometry_.spacing.x);
+        glUniform1i(p.uniform("u_cells"), cells_);
+        glUniform1i(p.uniform("u_jobCount"), k);
+        glDispatchCompute(groups(extent, k), 1, 1);
+    };
+    if (densityPass) {
+        run(densityPass_, cells_ + 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        glUseProgram(0);
+        return;
+    }
+    if (build_.coarseStale && !longRangeFromFunction()) {
+        // All the batches' samples are in (density passes come first): subsample them once per build.
+        const ShaderProgram& cp = coarsePass_;
+        glUseProgram(cp.id());
+        glUniform3iv(cp.uniform("u_points"), 1, &geometry_.points.x);
+        glUniform3iv(cp.uniform("u_coarsePoints"), 1, &coarseGeometry_.points.x);
+        glUniform1i(cp.uniform("u_coarseStride"), AoRayPlan::kLongRangeStride);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCoarseBinding, coarse_);
+        glDispatchCompute(GLuint((coarseGeometry_.pointCount() + kGroupSize - 1) / kGroupSize), 1, 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        build_.coarseStale = false;
+    }
+    // The list holds at most the vertices the batch's ranges can take.
+    size_t listCapacity = 0;
+    for (int b : blocks) listCapacity += build_.ranges[size_t(b)].vertexCapacity;
+    const size_t listBytes = kVertexListHeader + std::max<size_t>(listCapacity, 1) * kVertexListItem;
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, vertexList_);
+    if (listBytes > vertexListBytes_) {
+        glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(listBytes), nullptr, GL_DYNAMIC_COPY);
+        vertexListBytes_ = listBytes;
+    }
+    const uint32_t header[kVertexListHeader / 4] = {};
+    glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(header), header);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVertexListBinding, vertexList_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeVertexBinding, edgeVertex_);
+
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kIndicesBinding, back_.indices);
+    run(edgePass_, cells_ + 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    run(trianglePass_, cells_);
+    glUseProgram(dispatchPass_.id());
+    glDispatchCompute(1, 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+
+    const glm::vec3 h = geometry_.spacing;
+    const AoRayPlan plan = aoRayPlan(ao_, std::min({h.x, h.y, h.z}));
+    const ShaderProgram& vp = vertexPass_;
+    glUseProgram(vp.id());
+    glUniform3iv(vp.uniform("u_points"), 1, &geometry_.points.x);
+    glUniform3fv(vp.uniform("u_gridOrigin"), 1, &geometry_.origin.x);
+    glUniform3fv(vp.uniform("u_gridSpacing"), 1, &geometry_.spacing.x);
+    glUniform1i(vp.uniform("u_cells"), cells_);
+    const glm::vec3 halfInverse = 0.5f / h, inverse = 1.0f / h; // as the CPU rounds them
+    glUniform3fv(vp.uniform("u_halfInverseSpacing"), 1, &halfInverse.x);
+    glUniform3fv(vp.uniform("u_inverseSpacing"), 1, &inverse.x);
+    glUniform1i(vp.uniform("u_midpoint"), midpoint_ ? 1 : 0);
+    const bool occlude = ao_.strength > 0.0f && ao_.rays > 0;
+    glUniform1i(vp.uniform("u_aoRays"), occlude ? ao_.rays : 0);
+    glUniform1i(vp.uniform("u_aoShortSamples"), AoRayPlan::kShortSamples);
+    glUniform1i(vp.uniform("u_aoLongSamples"), AoRayPlan::kLongSamples);
+    glUniform1f(vp.uniform("u_aoStart"), plan.start);
+    glUniform1f(vp.uniform("u_aoShortReach"), plan.shortReach);
+    glUniform1f(vp.uniform("u_aoLongReach"), plan.longReach);
+    glUniform1f(vp.uniform("u_aoStrength"), ao_.strength);
+    glUniform1i(vp.uniform("u_longRangeFunction"), longRangeFromFunction() ? 1 : 0);
+    glUniform3iv(vp.uniform("u_coarsePoints"), 1, &coarseGeometry_.points.x);
+    glUniform3fv(vp.uniform("u_coarseSpacing"), 1, &coarseGeometry_.spacing.x);
+    const glm::vec3 coarseInverse = 1.0f / coarseGeometry_.spacing;
+    glUniform3fv(vp.uniform("u_coarseInverseSpacing"), 1, &coarseInverse.x);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kAoBinding, aoDirections_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCoarseBinding, coarse_);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, vertexList_);
+    glDispatchComputeIndirect(kVertexDispatchOffset);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT |
+                    GL_ELEMENT_ARRAY_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+    glUseProgram(0);
+}
+
+bool GpuTerrainMesher::step(double budgetMs)
+{
+    if (!build_.active) return false;
+    const auto t0 = std::chrono::steady_clock::now();
+    // Every changed block's samples first: a block's vertices read its neighbours' samples.
+    for (std::vector<int>* queue : {&build_.densityQueue, &build_.queue}) {
+        const bool density = queue == &build_.densityQueue;
+        while (!queue->empty()) {
+            const size_t k = std::min(queue->size(), density ? queue->size() : size_t(batch_));
+            const std::vector<int> batch(queue->begin(), queue->begin() + ptrdiff_t(k));
+            queue->erase(queue->begin(), queue->begin() + ptrdiff_t(k));
+            dispatchBatch(batch, density);
+            const double ms =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            if (ms >= budgetMs) return false;
+        }
+    }
+    if (!build_.fence) {
+        build_.fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+        glFlush();
+    }
+    return collect(false);
+}
+
+void GpuTerrainMesher::finish()
+{
+    while (build_.active) {
+        if (step(1e9)) break;
+        if (build_.active && build_.queue.empty() && build_.fence) collect(true);
+    }
+}
+
+bool GpuTerrainMesher::collect(bool wait)
+{
+    const GLenum r = glClientWaitSync(build_.fence, GL_SYNC_FLUSH_COMMANDS_BIT, wait ? GLuint64(60e9) : 0);
+    if (r != GL_ALREADY_SIGNALED && r != GL_CONDITION_SATISFIED) return false;
+    glDeleteSync(build_.fence);
+    build_.fence = nullptr;
+    const size_t n = state_.size();
+    std::vector<uint32_t> counts(n * kCounterStride);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, counters_);
+    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(counts.size() * sizeof(uint32_t)),
+                       counts.data());
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+
+    build_.vertices.resize(n);
+    build_.indices.resize(n);
+    for (size_t b = 0; b < n; ++b) {
+        build_.vertices[b] = state_[b].vertices;
+        build_.indices[b] = state_[b].indices;
+    }
+    std::vector<int> overflow;
+    for (int b : build_.rebuilt) {
+        const uint32_t v = counts[size_t(b) * kCounterStride], i = counts[size_t(b) * kCounterStride + 1];
+        build_.vertices[size_t(b)] = v;
+        build_.indices[size_t(b)] = i;
+        const Range& range = build_.ranges[size_t(b)];
+        if (v > range.vertexCapacity || i > range.indexCapacity) overflow.push_back(b);
+    }
+    if (overflow.empty()) {
+        swap();
+        return true;
+    }
+    // Grow the ranges that overflowed, keep everything else where it is in content, and run those again.
+    std::vector<uint32_t> vertexNeed(n), indexNeed(n);
+    std::vector<bool> copy(n, true);
+    for (size_t b = 0; b < n; ++b) {
+        vertexNeed[b] = std::min(build_.vertices[b], build_.ranges[b].vertexCapacity);
+        indexNeed[b] = std::min(build_.indices[b], build_.ranges[b].indexCapacity);
+    }
+    for (int b : overflow) {
+        copy[size_t(b)] = false;
+        vertexNeed[size_t(b)] = build_.vertices[size_t(b)] + build_.vertices[size_t(b)] / 8 + 64;
+        indexNeed[size_t(b)] = build_.indices[size_t(b)] + build_.indices[size_t(b)] / 8 + 384;
+    }
+    const std::vector<Range> oldRanges = build_.ranges;
+    layoutBackPool(vertexNeed, indexNeed, &back_, &oldRanges, copy);
+    build_.queue = overflow;
+    build_.retried += int(overflow.size());
+    return false;
+}
+
+void GpuTerrainMesher::swap()
+{
+    std::swap(front_, back_);
+    size_t vertices = 0, indices = 0;
+    for (size_t b = 0; b < state_.size(); ++b) {
+        BlockState& s = state_[b];
+        s.key = build_.keys[b];
+        s.vertices = build_.vertices[b];
+        s.indices = build_.indices[b];
+        s.range = build_.ranges[b];
+        vertices += s.vertices;
+        indices += s.indices;
+    }
+    writeCommands();
+    glBindVertexArray(vao_);
+    glBindVertexBuffer(0, front_.vertices, 0, sizeof(TerrainVertex));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, front_.indices);
+    glBindVertexArray(0);
+    stats_.vertices = vertices;
+    stats_.triangles = indices / 3;
+    stats_.blocks = int(state_.size());
+    stats_.blocksRebuilt = int(build_.rebuilt.size());
+    stats_.blocksRetried = build_.retried;
+    stats_.blocksSampled = build_.sampled;
+    stats_.lastRebuildMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - build_.start).count();
+    build_ = Build{};
+}
+
+void GpuTerrainMesher::writeCommands()
+{
+    std::vector<IndirectCommand> commands;
+    commands.reserve(state_.size());
+    for (const BlockState& s : state_)
+        commands.push_back({s.indices, s.indices > 0 ? 1u : 0u, s.range.firstIndex, s.range.firstVertex, 0});
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, commands_);
+    glBufferData(GL_DRAW_INDIRECT_BUFFER, GLsizeiptr(commands.size() * sizeof(IndirectCommand)),
+                 commands.data(), GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+}
+
+void GpuTerrainMesher::draw() const
+{
+    if (stats_.triangles == 0) return;
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, commands_);
+    glMultiDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr, GLsizei(stats_.blocks), 0);
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+    glBindVertexArray(0);
+}
+
+Mesh GpuTerrainMesher::readBack() const
+{
+    Mesh m;
+    if (!front_.vertices) return m;
+    std::vector<TerrainVertex> vertices;
+    std::vector<uint32_t> indices;
+    for (const BlockState& s : state_) {
+        vertices.resize(s.vertices);
+        indices.resize(s.indices);
+        glBindBuffer(GL_COPY_READ_BUFFER, front_.vertices);
+        glGetBufferSubData(GL_COPY_READ_BUFFER,
+                           GLintptr(s.range.firstVertex) * GLintptr(sizeof(TerrainVertex)),
+                           GLsizeiptr(vertices.size() * sizeof(TerrainVertex)), vertices.data());
+        glBindBuffer(GL_COPY_READ_BUFFER, front_.indices);
+        glGetBufferSubData(GL_COPY_READ_BUFFER, GLintptr(s.range.firstIndex) * GLintptr(sizeof(uint32_t)),
+                           GLsizeiptr(indices.size() * sizeof(uint32_t)), indices.data());
+        const auto base = uint32_t(m.positions.size());
+        for (const TerrainVertex& v : vertices) {
+            m.positions.emplace_back(v.position[0], v.position[1], v.position[2]);
+            m.normals.emplace_back(v.normal[0], v.normal[1], v.normal[2]);
+            m.ao.push_back(v.ao);
+        }
+        for (uint32_t i : indices) m.indices.push_back(base + i);
+    }
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+    return m;
+}
+
+void GpuTerrainMesher::releasePool(Pool& pool)
+{
+    deleteBuffer(pool.vertices);
+    deleteBuffer(pool.indices);
+    pool = Pool{};
+}
+
+void GpuTerrainMesher::release()
+{
+    if (build_.fence) glDeleteSync(build_.fence);
+    build_ = Build{};
+    densityPass_.release();
+    coarsePass_.release();
+    edgePass_.release();
+    dispatchPass_.release();
+    vertexPass_.release();
+    trianglePass_.release();
+    density_.release();
+    for (GLuint* b : {&tables_, &aoDirections_, &jobs_, &counters_, &edgeVertex_, &commands_, &field_,
+                      &coarse_, &vertexList_})
+        deleteBuffer(*b);
+    if (vao_) glDeleteVertexArrays(1, &vao_);
+    vao_ = 0;
+    edgeVertexBytes_ = countersBytes_ = fieldBytes_ = vertexListBytes_ = coarseBytes_ = 0;
+    fieldKeys_.clear();
+    releasePool(front_);
+    releasePool(back_);
+    state_.clear();
+    stats_ = {};
+}
+
+} // namespace strata::render

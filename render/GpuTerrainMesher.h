@@ -1,0 +1,156 @@
+#pragma once
+// GPU marching cubes with OpenGL 4.3 compute, after GPU Gems 3 ch. 1 (Geiss): per block, the density at
+// its sample points (the same density source as the CPU, shaders/density.glsl), one vertex per crossed
+// edge with gradient normal and ambient occlusion, then each cell's triangles from core's tables, appended
+// to the block's range of a vertex and an index pool; drawn with one multi-draw-indirect command per block.
+//
+// Geiss gives each block a 3-D texture with a margin. Here the blocks' samples share one buffer over the
+// whole grid instead: a block reads its neighbours' samples for gradients and short occlusion rays, so no
+// sample is evaluated twice (a margin for the default 6-voxel rays doubles the evaluations) and every
+// vertex is the CPU mesher's to float rounding.
+//
+// Blocks are independent: a request rebuilds only the blocks whose inputs changed (every block, for an
+// edit of the density function, which is global; none for an edit of the camera or the shading). Work is
+// sliced by blocks so that a caller can spread it over frames (llvmpipe runs each dispatch on the calling
+// thread), and the mesh drawn changes only when every block of a request is done: double-buffered pools,
+// never a half mesh. A block that outgrows its range is counted, not written, and run again with a larger
+// range before the swap.
+
+#include "GpuDensity.h"
+#include "Mesh.h"
+#include "Project.h"
+#include "ScalarField.h"
+#include "ShaderProgram.h"
+
+#include <epoxy/gl.h>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace strata::render {
+
+struct GpuMeshStats {
+    size_t vertices = 0;
+    size_t triangles = 0;
+    int blocks = 0;
+    int blocksRebuilt = 0;    // by the last finished request
+    int blocksRetried = 0;    // of those, run again with a larger range
+    int blocksSampled = 0;    // of those, with their density evaluated again (not for an occlusion edit)
+    double lastRebuildMs = 0; // request to swap, wall time
+};
+
+class GpuTerrainMesher {
+public:
+    struct Limits {
+        // Scratch memory for one batch of blocks (field textures and edge tables); also bounds the batch.
+        size_t scratchBytes = size_t(256) << 20;
+        int maxBatchBlocks = 0; // 0: as many as the scratch allows
+        // Vertex capacity of a block never built before, per (cells + 1)^2; indices get 6 per vertex.
+        float initialVerticesPerFace = 4.0f;
+        // Where long occlusion rays sample: the density function (Geiss), or every 4th sample of the field
+        // as the CPU does. Auto: the function on GPUs, the field on llvmpipe, where the function costs
+        // ~5x the whole rebuild.
+        enum class LongRange { Auto, Function, CoarseField } longRange = LongRange::Auto;
+    };
+
+    GpuTerrainMesher();
+    ~GpuTerrainMesher();
+    GpuTerrainMesher(const GpuTerrainMesher&) = delete;
+    GpuTerrainMesher& operator=(const GpuTerrainMesher&) = delete;
+
+    // With a context current; false with error() set when compute is unavailable or a program fails.
+    bool initialize();
+    const std::string& error() const { return error_; }
+    void setLimits(const Limits& limits) { limits_ = limits; }
+
+    // Starts making the project's terrain, superseding a request in progress; returns how many blocks
+    // must be rebuilt (0: the current mesh is already the project's), -1 with error() set when this
+    // driver cannot hold the grid.
+    int request(const Project& project);
+    // Rebuilds one block of the current request (benchmarks, tests).
+    void rebuildBlock(int block);
+    // Dispatches pending blocks for about `budgetMs` of this thread's time and swaps in a finished mesh;
+    // true when the drawn mesh changed.
+    bool step(double budgetMs);
+    bool busy() const { return build_.active; }
+    // Until the requested mesh is the drawn one.
+    void finish();
+
+    // The current mesh, one indirect command per block, with the terrain vertex layout (TerrainVertex.h).
+    void draw() const;
+    const GpuMeshStats& stats() const { return stats_; }
+    // Whether long occlusion rays evaluate the density function (see Limits::longRange).
+    bool longRangeFromFunction() const;
+    // The current mesh on the CPU (tests): blocks concatenated, vertices on block seams repeated.
+    Mesh readBack() const;
+    // The bounds of the current mesh's grid.
+    glm::vec3 boundsMin() const { return geometry_.origin; }
+    glm::vec3 boundsMax() const;
+
+    void release();
+
+private:
+    struct Range {
+        uint32_t firstVertex = 0, vertexCapacity = 0, firstIndex = 0, indexCapacity = 0;
+    };
+    struct Pool {
+        GLuint vertices = 0, indices = 0;
+        size_t vertexCapacity = 0, indexCapacity = 0;
+    };
+    struct BlockState {
+        uint64_t key = 0;
+        uint32_t vertices = 0, indices = 0; // in the current mesh
+        Range range;                        // in the front pool
+    };
+    struct Build {
+        bool active = false;
+        std::vector<uint64_t> keys;
+        std::vector<int> densityQueue; // blocks whose samples must be evaluated
+        std::vector<int> queue;        // blocks still to mesh
+        std::vector<int> rebuilt;      // every block this build runs
+        std::vector<Range> ranges;
+        std::vector<uint32_t> vertices, indices; // counts read back, per block
+        GLsync fence = nullptr;
+        int retried = 0;
+        bool coarseStale = true;
+        int sampled = 0;
+        std::chrono::steady_clock::time_point start;
+    };
+
+    bool configure(const Project& project);
+    void layoutBackPool(const std::vector<uint32_t>& vertexNeed, const std::vector<uint32_t>& indexNeed,
+                        const Pool* copyFrom, const std::vector<Range>* copyRanges,
+                        const std::vector<bool>& copyBlock);
+    void dispatchBatch(const std::vector<int>& blocks, bool densityPass);
+    bool collect(bool wait); // reads the counters once the GPU is done; true when swapped
+    void swap();
+    void writeCommands();
+    glm::ivec3 blockCoord(int block) const;
+    void releasePool(Pool& pool);
+
+    Limits limits_;
+    std::string error_;
+    GpuDensity density_;
+    ShaderProgram densityPass_, coarsePass_, edgePass_, dispatchPass_, vertexPass_, trianglePass_;
+    GLuint tables_ = 0, aoDirections_ = 0, jobs_ = 0, counters_ = 0, edgeVertex_ = 0, commands_ = 0;
+    GLuint field_ = 0, coarse_ = 0, vertexList_ = 0, vao_ = 0;
+    bool softwareRenderer_ = false;
+    size_t edgeVertexBytes_ = 0, countersBytes_ = 0, fieldBytes_ = 0, vertexListBytes_ = 0, coarseBytes_ = 0;
+    GridGeometry coarseGeometry_;
+    std::vector<uint64_t> fieldKeys_; // what each block's samples in field_ were evaluated for
+    Pool front_, back_;
+
+    // The configured request.
+    GridGeometry geometry_;
+    glm::ivec3 blocks_{0};
+    int cells_ = 0, batch_ = 1;
+    AoSettings ao_;
+    bool midpoint_ = false;
+    std::vector<BlockState> state_;
+    Build build_;
+    GpuMeshStats stats_;
+};
+
+} // namespace strata::render

@@ -1,0 +1,58 @@
+// Shared by the GPU marching-cubes passes (render/GpuTerrainMesher): a batch of blocks over the volume's
+// density samples (one buffer for the whole grid, so blocks read their neighbours' samples for gradients
+// and occlusion rays as the CPU does), each block with its own range of the vertex and index pools.
+
+struct MarchJob {
+    ivec4 firstPoint; // xyz: grid index of the block's first sample point; w: the block's number
+    uvec4 pool;       // x: first vertex, y: vertex capacity, z: first index, w: index capacity
+};
+
+layout(std430, binding = 1) readonly buffer Jobs
+{
+    MarchJob u_jobs[];
+};
+
+// Per block: vertices made, indices made (beyond the capacity they are counted, not written, so the
+// host can grow the range and run the block again).
+layout(std430, binding = 2) buffer Counters
+{
+    uint u_counters[];
+};
+
+// The batch's vertices to make (pass 2 lists them, pass 3 makes them): job, edge, vertex number.
+layout(std430, binding = 4) buffer VertexList
+{
+    uint u_vertexListCount;
+    uvec3 u_vertexDispatch; // work groups of the vertex pass (glDispatchComputeIndirect reads them)
+    uvec4 u_vertexList[];
+};
+
+layout(std430, binding = 3) buffer Field
+{
+    float u_field[]; // the grid's samples, x fastest (core's ScalarField layout)
+};
+
+uniform ivec3 u_points;       // grid sample points per axis
+uniform vec3 u_gridOrigin;
+uniform vec3 u_gridSpacing;
+uniform int u_cells;          // cells per block side
+
+float strata_fieldAt(ivec3 g)
+{
+    return u_field[(g.z * u_points.y + g.y) * u_points.x + g.x];
+}
+
+// This invocation's block-local coordinate and job, for a one-dimensional dispatch over extent^3 items per
+// job (no idle invocations but the last group's: llvmpipe runs masked-off lanes at full cost); false past
+// the batch's end.
+uniform int u_jobCount;
+
+bool strata_jobInvocation(int extent, out ivec3 local, out int job)
+{
+    int i = int(gl_GlobalInvocationID.x);
+    int perJob = extent * extent * extent;
+    job = i / perJob;
+    int r = i - job * perJob;
+    local = ivec3(r % extent, (r / extent) % extent, r / (extent * extent));
+    return job < u_jobCount;
+}

@@ -1,0 +1,141 @@
+#version 430 core
+// Pass 3 of GPU marching cubes: the vertices pass 2 listed, one per invocation, each shared by the cells
+// of its block around its edge. Linear interpolation on the edge (or its midpoint), normal from the interpolated
+// central-difference gradient, ambient occlusion by rays through the density (Geiss, GPU Gems 3 ch. 1):
+// short-range samples from the sampled field, long-range samples of the density function. Each step is
+// the CPU's arithmetic (core/MarchingCubesMesher.cpp, core/AmbientOcclusion.cpp).
+layout(local_size_x = 64) in;
+
+#include "density_gpu.glsl"
+#include "mc_common.glsl"
+
+layout(std430, binding = 5) writeonly buffer Vertices
+{
+    vec4 u_vertices[]; // two per vertex: (position, ao), (normal, 0)
+};
+layout(std430, binding = 6) readonly buffer AoDirections
+{
+    vec4 u_aoDirections[];
+};
+
+// Long rays: every 4th sample (llvmpipe) or the density function itself (Geiss; GPUs).
+layout(std430, binding = 7) readonly buffer CoarseField
+{
+    float u_coarse[];
+};
+uniform bool u_longRangeFunction;
+uniform ivec3 u_coarsePoints;
+uniform vec3 u_coarseSpacing;
+uniform vec3 u_coarseInverseSpacing;
+
+uniform vec3 u_halfInverseSpacing; // 0.5 / spacing and 1 / spacing, rounded on the CPU as it rounds them
+uniform vec3 u_inverseSpacing;
+uniform bool u_midpoint;
+uniform int u_aoRays;
+uniform int u_aoShortSamples;
+uniform int u_aoLongSamples;
+uniform float u_aoStart;
+uniform float u_aoShortReach;
+uniform float u_aoLongReach;
+uniform float u_aoStrength;
+
+// Central differences inside the grid, one-sided on its boundary, per world unit.
+float gradientAxis(ivec3 g, ivec3 e, int i, int n, float halfInverse)
+{
+    bool lo = i > 0, hi = i < n - 1;
+    float fp = hi ? strata_fieldAt(g + e) : strata_fieldAt(g);
+    float fm = lo ? strata_fieldAt(g - e) : strata_fieldAt(g);
+    return (fp - fm) * halfInverse * (lo && hi ? 1.0 : 2.0);
+}
+
+vec3 gradientAt(ivec3 g)
+{
+    return vec3(gradientAxis(g, ivec3(1, 0, 0), g.x, u_points.x, u_halfInverseSpacing.x),
+                gradientAxis(g, ivec3(0, 1, 0), g.y, u_points.y, u_halfInverseSpacing.y),
+                gradientAxis(g, ivec3(0, 0, 1), g.z, u_points.z, u_halfInverseSpacing.z));
+}
+
+float coarseAt(ivec3 g)
+{
+    return u_coarse[(g.z * u_coarsePoints.y + g.y) * u_coarsePoints.x + g.x];
+}
+
+// The density function where `needed`, `otherwise` elsewhere. A loop of zero or one trips rather than an
+// if: llvmpipe runs both sides of a divergent if on every lane (masked) but skips a loop no lane enters,
+// and the density function is the costliest code here.
+float densityWhere(bool needed, vec3 p, float otherwise)
+{
+    float v = otherwise;
+    for (int k = 0; k < (needed ? 1 : 0); k++) v = strata_density(p);
+    return v;
+}
+
+// Trilinear sample of a sampled grid; outside it, the density function.
+float sampleGrid(vec3 p, vec3 inverseSpacing, ivec3 points, bool coarse)
+{
+    vec3 u = (p - u_gridOrigin) * inverseSpacing;
+    vec3 top = vec3(points - 1);
+    bool inside = all(greaterThanEqual(u, vec3(0.0))) && all(lessThanEqual(u, top));
+    ivec3 i = clamp(ivec3(u), ivec3(0), points - 2);
+    vec3 t = u - vec3(i);
+    ivec3 sx = ivec3(1, 0, 0), sy = ivec3(0, 1, 0), sz = ivec3(0, 0, 1);
+    float v000 = coarse ? coarseAt(i) : strata_fieldAt(i);
+    float v100 = coarse ? coarseAt(i + sx) : strata_fieldAt(i + sx);
+    float v010 = coarse ? coarseAt(i + sy) : strata_fieldAt(i + sy);
+    float v110 = coarse ? coarseAt(i + sx + sy) : strata_fieldAt(i + sx + sy);
+    float v001 = coarse ? coarseAt(i + sz) : strata_fieldAt(i + sz);
+    float v101 = coarse ? coarseAt(i + sx + sz) : strata_fieldAt(i + sx + sz);
+    float v011 = coarse ? coarseAt(i + sy + sz) : strata_fieldAt(i + sy + sz);
+    float v111 = coarse ? coarseAt(i + sx + sy + sz) : strata_fieldAt(i + sx + sy + sz);
+    float c00 = mix(v000, v100, t.x), c10 = mix(v010, v110, t.x);
+    float c01 = mix(v001, v101, t.x), c11 = mix(v011, v111, t.x);
+    return densityWhere(!inside, p, mix(mix(c00, c10, t.y), mix(c01, c11, t.y), t.z));
+}
+
+float occlusion(vec3 p, vec3 n)
+{
+    int open = 0, counted = 0;
+    for (int r = 0; r < u_aoRays; r++) {
+        vec3 d = u_aoDirections[r].xyz;
+        // Rays into the rock are blocked by definition; count only the hemisphere above.
+        if (dot(d, n) <= 0.0) continue;
+        counted++;
+        bool blocked = false;
+        for (int i = 0; i < u_aoShortSamples && !blocked; i++) {
+            float t = u_aoStart + (u_aoShortReach - u_aoStart) * float(i + 1) / float(u_aoShortSamples);
+            blocked = sampleGrid(p + d * t, u_inverseSpacing, u_points, false) > 0.0;
+        }
+        for (int i = 0; i < u_aoLongSamples && !blocked; i++) {
+            float t = u_aoShortReach + (u_aoLongReach - u_aoShortReach) * float(i + 1) / float(u_aoLongSamples);
+            vec3 s = p + d * t;
+            float v = u_longRangeFunction ? 0.0 : sampleGrid(s, u_coarseInverseSpacing, u_coarsePoints, true);
+            blocked = densityWhere(u_longRangeFunction, s, v) > 0.0;
+        }
+        if (!blocked) open++;
+    }
+    float openness = counted > 0 ? float(open) / float(counted) : 1.0;
+    return 1.0 - u_aoStrength * (1.0 - openness);
+}
+
+void main()
+{
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= u_vertexListCount) return;
+    uvec4 item = u_vertexList[i];
+    MarchJob j = u_jobs[item.x];
+    int points = u_cells + 1;
+    int axis = int(item.y % 3u);
+    int point = int(item.y / 3u) - int(item.x) * points * points * points;
+    ivec3 q = ivec3(point % points, (point / points) % points, point / (points * points));
+    ivec3 g = j.firstPoint.xyz + q;
+    ivec3 e = ivec3(axis == 0 ? 1 : 0, axis == 1 ? 1 : 0, axis == 2 ? 1 : 0);
+    float f0 = strata_fieldAt(g), f1 = strata_fieldAt(g + e);
+    float t = u_midpoint ? 0.5 : f0 / (f0 - f1);
+    vec3 p = u_gridOrigin + u_gridSpacing * (vec3(g) + vec3(e) * t);
+    vec3 grad = mix(gradientAt(g), gradientAt(g + e), t);
+    float len2 = dot(grad, grad);
+    vec3 n = len2 > 0.0 ? grad * (-1.0 / sqrt(len2)) : vec3(0.0, 1.0, 0.0);
+    uint at = (j.pool.x + item.z) * 2u;
+    u_vertices[at] = vec4(p, occlusion(p, n));
+    u_vertices[at + 1u] = vec4(n, 0.0);
+}

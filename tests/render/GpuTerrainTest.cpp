@@ -1,0 +1,248 @@
+// GPU marching cubes against the CPU path, on llvmpipe through headless EGL: the density function, the
+// meshes of the bundled projects, the ambient occlusion, and the block bookkeeping (only changed blocks
+// rebuilt, a block that outgrows its range run again, never a half mesh).
+
+#include "AmbientOcclusion.h"
+#include "DensityEvaluation.h"
+#include "GpuDensity.h"
+#include "GpuTerrainMesher.h"
+#include "HeadlessGlContext.h"
+#include "ProjectFile.h"
+#include "TerrainBuilder.h"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <map>
+#include <random>
+
+namespace strata::render {
+namespace {
+
+Project bundled(const char* name)
+{
+    const ProjectLoad r = loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/") +
+                                      QString::fromLatin1(name) + QStringLiteral(".strata.json"));
+    EXPECT_TRUE(r.ok()) << name;
+    return *r.project;
+}
+
+class GpuTerrain : public ::testing::Test {
+protected:
+    static void SetUpTestSuite()
+    {
+        unsetenv("DISPLAY");
+        context = new HeadlessGlContext;
+        ASSERT_TRUE(context->create()) << context->error();
+    }
+    static void TearDownTestSuite() { delete context; }
+    static inline HeadlessGlContext* context = nullptr;
+};
+
+// Quantised vertex positions, to match GPU vertices (seams repeated) with CPU vertices (welded).
+struct PositionIndex {
+    std::multimap<std::tuple<int, int, int>, size_t> at;
+    const Mesh& mesh;
+    float cell;
+    PositionIndex(const Mesh& m, float cellSize)
+        : mesh(m)
+        , cell(cellSize)
+    {
+        for (size_t v = 0; v < m.vertexCount(); ++v) at.emplace(key(m.positions[v]), v);
+    }
+    std::tuple<int, int, int> key(glm::vec3 p) const
+    {
+        return {int(std::lround(p.x / cell)), int(std::lround(p.y / cell)), int(std::lround(p.z / cell))};
+    }
+    // The nearest vertex within a cell of p, if any.
+    std::optional<size_t> find(glm::vec3 p) const
+    {
+        const auto [x, y, z] = key(p);
+        std::optional<size_t> best;
+        float bestDistance = 0;
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const auto range = at.equal_range({x + dx, y + dy, z + dz});
+                    for (auto it = range.first; it != range.second; ++it) {
+                        const float d = glm::length(mesh.positions[it->second] - p);
+                        if (!best || d < bestDistance) {
+                            best = it->second;
+                            bestDistance = d;
+                        }
+                    }
+                }
+        return best;
+    }
+};
+
+TEST_F(GpuTerrain, DensityAgreesWithTheCpuAtRandomPointsNoiseIncluded)
+{
+    for (const char* name : {"cascades", "terrain", "sphere", "torus"}) {
+        const Project p = bundled(name);
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<float> x(-1.6f, 1.6f), y(-4.2f, 4.2f);
+        std::vector<glm::vec3> points(20000);
+        for (glm::vec3& q : points) q = {x(rng), y(rng), x(rng)};
+        std::string error;
+        const std::vector<float> gpu = evaluateDensityOnGpu(p.density, points, error);
+        ASSERT_EQ(gpu.size(), points.size()) << error;
+        const DensityKernel cpu(p.density);
+        double worst = 0, scale = 0;
+        for (size_t i = 0; i < points.size(); ++i) {
+            const double c = cpu(points[i]);
+            worst = std::max(worst, std::abs(double(gpu[i]) - c));
+            scale = std::max(scale, std::abs(c));
+        }
+        // Stated tolerance: 1e-4 of the field's range over the volume (float evaluation order and the
+        // driver's texture filtering; llvmpipe filters in full float precision).
+        EXPECT_LT(worst, 1e-4 * scale) << name << ": worst difference " << worst << " of range " << scale;
+    }
+}
+
+TEST_F(GpuTerrain, MeshesOfTheBundledProjectsAgreeWithTheCpuMesher)
+{
+    for (const char* name : {"cascades", "sphere", "torus", "terrain"}) {
+        const Project p = bundled(name);
+        TerrainBuilder builder;
+        Mesh cpu;
+        builder.build(p, cpu);
+        GpuTerrainMesher gpu;
+        ASSERT_TRUE(gpu.initialize()) << gpu.error();
+        EXPECT_EQ(gpu.request(p), p.grid.blocksX * p.grid.blocksY * p.grid.blocksZ);
+        gpu.finish();
+        const Mesh m = gpu.readBack();
+        ASSERT_GT(cpu.triangleCount(), 1000u) << name;
+        const double ratio = double(m.triangleCount()) / double(cpu.triangleCount());
+        EXPECT_NEAR(ratio, 1.0, 1e-3)
+            << name << ": GPU " << m.triangleCount() << " vs CPU " << cpu.triangleCount();
+        EXPECT_EQ(gpu.stats().triangles, m.triangleCount());
+
+        // Every GPU vertex lies on the CPU surface: it has a CPU vertex at (almost) the same place, with
+        // the same normal, and close occlusion (short rays read the same samples; long ones the function
+        // on the GPU and a 4x subsampled field on the CPU, DESIGN.md).
+        const glm::vec3 h = builder.field().geometry.spacing;
+        const float voxel = std::min({h.x, h.y, h.z});
+        const PositionIndex index(cpu, voxel * 0.25f);
+        size_t matched = 0, far = 0;
+        double aoDiff = 0, worstNormal = 1;
+        for (size_t v = 0; v < m.vertexCount(); ++v) {
+            const auto c = index.find(m.positions[v]);
+            if (!c || glm::length(cpu.positions[*c] - m.positions[v]) > 1e-3f * voxel) {
+                ++far;
+                continue;
+            }
+            ++matched;
+            aoDiff += std::abs(cpu.ao[*c] - m.ao[v]);
+            worstNormal = std::min(worstNormal, double(glm::dot(cpu.normals[*c], m.normals[v])));
+        }
+        EXPECT_LT(double(far), 1e-3 * double(m.vertexCount()))
+            << name << ": " << far << " GPU vertices off the CPU surface";
+        EXPECT_GT(worstNormal, 0.99) << name;
+        const double meanAo = aoDiff / double(std::max<size_t>(matched, 1));
+        EXPECT_LT(meanAo, 0.03) << name << ": mean AO difference";
+        gpu.release();
+    }
+}
+
+TEST_F(GpuTerrain, OnlyTheBlocksWhoseInputsChangedAreRebuilt)
+{
+    Project p = bundled("sphere");
+    const int blocks = p.grid.blocksX * p.grid.blocksY * p.grid.blocksZ;
+    GpuTerrainMesher gpu;
+    ASSERT_TRUE(gpu.initialize()) << gpu.error();
+    ASSERT_EQ(gpu.request(p), blocks);
+    gpu.finish();
+    const size_t triangles = gpu.stats().triangles;
+    EXPECT_EQ(gpu.stats().blocksSampled, blocks);
+
+    EXPECT_EQ(gpu.request(p), 0) << "the same project again";
+    p.camera.yaw += 30;
+    p.light.azimuth += 30;
+    p.material.heightFactor *= 2;
+    EXPECT_EQ(gpu.request(p), 0) << "camera, light and material edits need no meshing";
+
+    p.ao.strength = 0.5f;
+    EXPECT_EQ(gpu.request(p), blocks);
+    gpu.finish();
+    EXPECT_EQ(gpu.stats().blocksSampled, 0) << "an occlusion edit keeps the density samples";
+    EXPECT_EQ(gpu.stats().triangles, triangles);
+
+    p.density.radius *= 0.9f;
+    EXPECT_EQ(gpu.request(p), blocks) << "the density function is global";
+    gpu.finish();
+    EXPECT_EQ(gpu.stats().blocksSampled, blocks);
+    EXPECT_LT(gpu.stats().triangles, triangles);
+
+    const size_t before = gpu.stats().triangles;
+    gpu.rebuildBlock(3);
+    gpu.finish();
+    EXPECT_EQ(gpu.stats().blocksRebuilt, 1);
+    EXPECT_EQ(gpu.stats().triangles, before);
+    gpu.release();
+}
+
+TEST_F(GpuTerrain, ABlockThatOutgrowsItsRangeIsRunAgainBeforeTheSwap)
+{
+    const Project p = bundled("torus");
+    GpuTerrainMesher roomy, tight;
+    ASSERT_TRUE(roomy.initialize());
+    ASSERT_TRUE(tight.initialize());
+    GpuTerrainMesher::Limits limits;
+    limits.initialVerticesPerFace = 0.01f; // far too small: every active block overflows
+    tight.setLimits(limits);
+    roomy.request(p);
+    roomy.finish();
+    tight.request(p);
+    tight.finish();
+    EXPECT_GT(tight.stats().blocksRetried, 0);
+    EXPECT_EQ(roomy.stats().blocksRetried, 0);
+    EXPECT_EQ(tight.stats().triangles, roomy.stats().triangles);
+    const Mesh a = roomy.readBack(), b = tight.readBack();
+    EXPECT_EQ(a.vertexCount(), b.vertexCount());
+    roomy.release();
+    tight.release();
+}
+
+TEST_F(GpuTerrain, TheDrawnMeshChangesOnlyWhenARequestIsComplete)
+{
+    Project p = bundled("sphere");
+    GpuTerrainMesher gpu;
+    ASSERT_TRUE(gpu.initialize());
+    GpuTerrainMesher::Limits limits;
+    limits.maxBatchBlocks = 1;
+    gpu.setLimits(limits);
+    gpu.request(p);
+    gpu.finish();
+    const size_t first = gpu.stats().triangles;
+
+    // A slow edit: one block per step, then superseded half-way by another edit.
+    p.density.radius = 0.5f;
+    gpu.request(p);
+    EXPECT_FALSE(gpu.step(0.0));
+    EXPECT_TRUE(gpu.busy());
+    EXPECT_EQ(gpu.stats().triangles, first) << "the old mesh is drawn until the new one is complete";
+    p.density.radius = 0.6f;
+    gpu.request(p);
+    int steps = 0;
+    while (!gpu.step(0.0)) {
+        ASSERT_EQ(gpu.stats().triangles, first);
+        ASSERT_LT(++steps, 1000);
+    }
+    EXPECT_FALSE(gpu.busy());
+
+    GpuTerrainMesher fresh;
+    ASSERT_TRUE(fresh.initialize()) << fresh.error();
+    fresh.request(p);
+    fresh.finish();
+    EXPECT_EQ(gpu.stats().triangles, fresh.stats().triangles) << "the last request wins";
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    gpu.release();
+    fresh.release();
+}
+
+} // namespace
+} // namespace strata::render
