@@ -1,13 +1,16 @@
 #include "CommandLine.h"
 
 #include "ColourConfig.h"
+#include "GpuTerrainMesher.h"
 #include "HeadlessGlContext.h"
 #include "ImageFile.h"
 #include "MeshExport.h"
+#include "MesherChoice.h"
 #include "OffscreenRender.h"
 #include "ParamReference.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
+#include "TriplanarImages.h"
 
 #include <QFileInfo>
 #include <QTextStream>
@@ -42,6 +45,7 @@ struct Options {
     QString size = QStringLiteral("1280x720");
     QString view = QStringLiteral("terrain");
     int bitDepth = 0;
+    QString mesher; // empty: $STRATA_MESHER or auto
 };
 
 int usage(const QString& message)
@@ -102,6 +106,14 @@ std::optional<Options> parse(const QStringList& args, int& exitCode)
                 exitCode = usage(QStringLiteral("--depth: expected 8, 16 or 32, got '%1'").arg(*v));
                 return std::nullopt;
             }
+        } else if (a == QLatin1String("--mesher")) {
+            auto v = value("--mesher");
+            if (!v) return std::nullopt;
+            if (!render::isMesherName(v->toStdString())) {
+                exitCode = usage(QStringLiteral("--mesher: expected auto, gpu or cpu, got '%1'").arg(*v));
+                return std::nullopt;
+            }
+            o.mesher = *v;
         } else if (a == QLatin1String("--no-ao")) {
             o.ambientOcclusion = false;
         } else if (a.startsWith(QLatin1Char('-')) && a.size() > 1) {
@@ -218,17 +230,44 @@ int renderCommand(const Options& o)
         err() << "strata: render: " << QString::fromStdString(gl.error()) << "\n";
         return kExitInvalid;
     }
-    Mesh mesh;
-    TerrainBuildStats stats;
-    const std::optional<Project> p = loadAndMesh(o, mesh, stats);
+    std::optional<Project> p = load(o);
     if (!p) return kExitInvalid;
+    if (!o.ambientOcclusion) p->ao.strength = 0.0f;
     std::string colourWarning;
     const auto colour = render::ColourConfig::load(colourWarning);
     if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
+
+    // The mesh from the mesher the choice names (the GPU's stays on the GPU).
+    render::GpuTerrainMesher gpu;
+    const bool gpuReady = gpu.initialize();
+    const render::MesherChoice choice =
+        render::chooseMesher(o.mesher.toStdString(), gpuReady ? std::string() : gpu.error(),
+                             reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+    render::TerrainSource source;
+    Mesh mesh;
+    double meshMs = 0;
+    size_t triangles = 0;
+    if (choice.kind == render::MesherKind::Gpu && gpu.request(*p) >= 0) {
+        gpu.finish();
+        source.gpu = &gpu;
+        meshMs = gpu.stats().lastRebuildMs;
+        triangles = gpu.stats().triangles;
+    } else {
+        TerrainBuilder builder;
+        meshMs = builder.build(*p, mesh, o.threads).totalMs();
+        source.mesh = &mesh;
+        triangles = mesh.triangleCount();
+    }
+    render::TextureCache textures(colour);
+    QStringList textureWarnings;
+    source.textures = render::loadTriplanarImages(*p, textures, textureWarnings);
+    for (const QString& w : textureWarnings) err() << "strata: warning: " << w << "\n";
+
     render::RenderedImage image;
-    if (const std::string e =
-            render::renderImage(*p, mesh, size->first, size->second, image, 4096, colour, &colourWarning);
-        !e.empty()) {
+    const std::string e =
+        render::renderImage(*p, source, size->first, size->second, image, 4096, colour, &colourWarning);
+    gpu.release();
+    if (!e.empty()) {
         err() << "strata: render: " << QString::fromStdString(e) << "\n";
         return kExitInvalid;
     }
@@ -238,12 +277,13 @@ int renderCommand(const Options& o)
         err() << "strata: " << *e << "\n";
         return kExitInvalid;
     }
-    out() << QStringLiteral("%1: %2x%3, %4 triangles (mesh %5 ms, render on %6) -> %7\n")
+    out() << QStringLiteral("%1: %2x%3, %4 triangles (%5, %6 ms; render on %7) -> %8\n")
                  .arg(o.project)
                  .arg(size->first)
                  .arg(size->second)
-                 .arg(mesh.triangleCount())
-                 .arg(stats.totalMs(), 0, 'f', 0)
+                 .arg(triangles)
+                 .arg(QString::fromStdString(choice.reason))
+                 .arg(meshMs, 0, 'f', 0)
                  .arg(QString::fromStdString(gl.description()), o.output);
     return 0;
 }
@@ -262,7 +302,8 @@ QString helpText()
         "                                       polygonise on the CPU and export positions, normals and\n"
         "                                       ambient occlusion (OBJ: vertex colour, PLY: 'ao' property)\n"
         "  strata render PROJECT -o IMAGE.png|.jpg|.tif|.exr [--size WxH] [--view terrain] [--depth N]\n"
-        "                [--set K=V ...]        render the project's camera headless (no display, EGL);\n"
+        "                [--mesher auto|gpu|cpu] [--set K=V ...]\n"
+        "                                       render the project's camera headless (no display, EGL);\n"
         "                                       PNG/JPEG/TIFF through the view transform, EXR scene-linear;\n"
         "                                       PNG and EXR carry the project (strata IMAGE reopens it)\n"
         "  strata help params                   every project parameter: type, default, range, meaning\n"
@@ -275,6 +316,8 @@ QString helpText()
         "  -o, --output FILE the file to write\n"
         "  --threads N       worker threads (0, the default: one per core)\n"
         "  --no-ao           skip ambient occlusion (exported as 1)\n"
+        "  --mesher M        render: auto (GPU compute on hardware drivers, CPU on llvmpipe), gpu or cpu;\n"
+        "                    default $STRATA_MESHER or auto\n"
         "  --size WxH        image size, 1 to 8192 per side (default 1280x720)\n"
         "  --depth N         bits per channel: PNG/TIFF 8 or 16, EXR 16 (half) or 32 (float)\n"
         "\n"

@@ -182,7 +182,7 @@ std::span<const ProjectParam> projectParams()
                      "sun direction about +y (degrees)"),
         STRATA_FLOAT(P, "light.elevation", light.elevation, 50, -90, 90, -10, 90, 1, kAll,
                      "sun elevation above the horizon (degrees)"),
-        STRATA_FLOAT(P, "light.intensity", light.intensity, 3, 0, 1000, 0, 10, 0.05, kAll,
+        STRATA_FLOAT(P, "light.intensity", light.intensity, 2, 0, 1000, 0, 10, 0.05, kAll,
                      "sun intensity (scene-linear)"),
         STRATA_VEC3(P, "light.colour", light.colour, 1, 0.96, 0.9, 0, 100, 0.01, kAll,
                     "sun colour (linear Rec.709)"),

@@ -41,6 +41,15 @@ void place(const std::vector<uint16_t>& tile, int tw, int th, int tx, int ty, in
 std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
                         int maxTile, std::shared_ptr<const ColourConfig> colour, std::string* warning)
 {
+    TerrainSource source;
+    source.mesh = &mesh;
+    return renderImage(project, source, width, height, out, maxTile, std::move(colour), warning);
+}
+
+std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
+                        RenderedImage& out, int maxTile, std::shared_ptr<const ColourConfig> colour,
+                        std::string* warning)
+{
     if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
         return "image size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. " +
                std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide);
@@ -50,10 +59,12 @@ std::string renderImage(const Project& project, const Mesh& mesh, int width, int
     const int tileSide =
         std::max(16, std::min({maxTile, int(maxRenderbuffer), int(maxViewport[0]), int(maxViewport[1])}));
 
-    MeshPreviewRenderer renderer;
+    TerrainRenderer renderer;
     if (!renderer.initialize()) return renderer.error();
     if (!renderer.error().empty()) return renderer.error(); // an image of the error shader is no render
-    renderer.upload(mesh);
+    if (source.mesh) renderer.upload(*source.mesh);
+    renderer.setGpuMesher(source.gpu);
+    renderer.setTextures(source.textures);
     renderer.setColourConfig(std::move(colour));
     out.width = width;
     out.height = height;
@@ -63,12 +74,7 @@ std::string renderImage(const Project& project, const Mesh& mesh, int width, int
     for (int ty = 0; ty < height; ty += tileSide) {
         for (int tx = 0; tx < width; tx += tileSide) {
             const int tw = std::min(tileSide, width - tx), th = std::min(tileSide, height - ty);
-            PreviewFrame f;
-            f.camera = project.camera;
-            f.light = project.light;
-            f.debug = project.view.debug;
-            f.width = width;
-            f.height = height;
+            PreviewFrame f = terrainFrame(project, width, height);
             f.tile = {tx, ty, tw, th};
             renderer.renderScene(f);
             tilePixels.resize(size_t(tw) * size_t(th) * 4);

@@ -3,16 +3,27 @@
 // EGL for `strata render`). Images larger than the driver's limits are drawn in tiles that join exactly.
 
 #include "Mesh.h"
-#include "MeshPreviewRenderer.h"
 #include "Project.h"
 #include "RenderedImage.h"
+#include "TerrainRenderer.h"
 
 #include <string>
 
 namespace strata::render {
 
+// What to draw: the GPU mesher's mesh when given, the CPU mesh otherwise, with the projections' images.
+struct TerrainSource {
+    const Mesh* mesh = nullptr;
+    const GpuTerrainMesher* gpu = nullptr;
+    TriplanarImages textures;
+};
+
 // An empty string on success, otherwise what went wrong. `colour` gives the display/view transforms
 // (nullptr: the built-in sRGB curve); a project display/view the config lacks is reported in `warning`.
+std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
+                        RenderedImage& out, int maxTile = 4096,
+                        std::shared_ptr<const ColourConfig> colour = nullptr, std::string* warning = nullptr);
+// The same for a CPU mesh without textures.
 std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
                         int maxTile = 4096, std::shared_ptr<const ColourConfig> colour = nullptr,
                         std::string* warning = nullptr);

@@ -16,8 +16,10 @@ qt_add_resources(strata_shaders "shaders"
     display_ocio.frag
     error.frag
     fullscreen.vert
-    mesh_preview.frag
-    mesh_preview.vert
+    parallax.glsl
+    terrain.frag
+    terrain.vert
+    terrain_sky.glsl
     mc_common.glsl
     mc_coarse.comp
     mc_density.comp

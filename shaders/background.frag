@@ -1,9 +1,10 @@
 #version 430 core
-// The sky gradient behind the terrain, scene-linear.
+// The sky behind the terrain, scene-linear: the same sky its ambient light and fog come from.
+#include "terrain_sky.glsl"
 in float v_height;
+uniform float u_skyIntensity;
 out vec4 o_colour;
 void main()
 {
-    vec3 top = vec3(0.30, 0.40, 0.55), bottom = vec3(0.07, 0.08, 0.10);
-    o_colour = vec4(mix(bottom, top, v_height) * 0.2, 1.0);
+    o_colour = vec4(strata_skyColour(v_height * 1.2 - 0.2) * u_skyIntensity, 1.0);
 }

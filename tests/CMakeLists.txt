@@ -53,7 +53,7 @@ gtest_discover_tests(strata_colour_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRON
 # Golden renders of the bundled projects (tests/goldens), headless.
 add_executable(strata_golden_tests render/GoldenRenderTest.cpp render/GoldenImage.cpp)
 target_include_directories(strata_golden_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render)
-target_link_libraries(strata_golden_tests PRIVATE strata_render PkgConfig::OIIO GTest::gtest GTest::gtest_main)
+target_link_libraries(strata_golden_tests PRIVATE strata_image PkgConfig::OIIO GTest::gtest GTest::gtest_main)
 target_compile_definitions(strata_golden_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(strata_golden_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")
 

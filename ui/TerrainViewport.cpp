@@ -1,5 +1,5 @@
 // libepoxy first: it must precede the GL headers Qt's includes bring.
-#include "MeshPreviewRenderer.h"
+#include "TerrainRenderer.h"
 
 #include "TerrainViewport.h"
 
@@ -20,7 +20,7 @@ constexpr float kOrbitDegreesPerPixel = 0.5f;
 
 TerrainViewport::TerrainViewport(QWidget* parent)
     : QOpenGLWidget(parent)
-    , renderer_(std::make_unique<render::MeshPreviewRenderer>())
+    , renderer_(std::make_unique<render::TerrainRenderer>())
 {
     // Until a project arrives, its defaults (an empty display name would be a colour error).
     const Project defaults = Project::defaults();

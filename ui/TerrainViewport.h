@@ -13,7 +13,7 @@
 
 namespace strata::render {
 class ColourConfig;
-class MeshPreviewRenderer; // behind a pointer: its header brings libepoxy, which must precede Qt's GL headers
+class TerrainRenderer; // behind a pointer: its header brings libepoxy, which must precede Qt's GL headers
 } // namespace strata::render
 
 namespace strata::ui {
@@ -59,7 +59,7 @@ private:
     void releaseGl();
     void changeCamera(const CameraSettings& c);
 
-    std::unique_ptr<render::MeshPreviewRenderer> renderer_;
+    std::unique_ptr<render::TerrainRenderer> renderer_;
     std::shared_ptr<const Mesh> mesh_;
     bool meshDirty_ = false;
     bool glReady_ = false;

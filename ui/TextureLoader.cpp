@@ -1,5 +1,7 @@
 #include "TextureLoader.h"
 
+#include "TriplanarImages.h"
+
 #include <QMetaObject>
 
 namespace strata::ui {
@@ -44,14 +46,7 @@ void TextureLoader::run()
         int loaded = 0;
         QStringList warnings;
         for (const TextureSet& set : sets) {
-            // Albedo in its declared colour space; every other map is data.
-            const std::tuple<const QString*, QString, int> slots[] = {
-                {&set.albedo, set.albedoColourSpace, 4},
-                {&set.normal, QStringLiteral("Raw"), 3},
-                {&set.height, QStringLiteral("Raw"), 1},
-                {&set.roughness, QStringLiteral("Raw"), 1},
-                {&set.ao, QStringLiteral("Raw"), 1}};
-            for (const auto& [path, space, channels] : slots) {
+            for (const auto& [path, space, channels] : render::textureSlots(set)) {
                 if (path->isEmpty()) continue;
                 QString warning;
                 const auto image = cache_->get(*path, space, channels, warning);

@@ -3,10 +3,12 @@
 
 #include "ColourConfig.h"
 #include "GoldenImage.h"
+#include "GpuTerrainMesher.h"
 #include "HeadlessGlContext.h"
 #include "OffscreenRender.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
+#include "TriplanarImages.h"
 
 #include <gtest/gtest.h>
 
@@ -20,8 +22,10 @@ namespace {
 // rasterisation and rounding differences along silhouettes: 3/255 per channel, 0.5 % of samples.
 constexpr test::GoldenTolerance kTolerance{3.0 / 255.0, 0.005};
 
+enum class Mesher { Cpu, Gpu };
+
 std::string renderBundled(const char* project, const QStringList& overrides, int w, int h,
-                          std::string name = {})
+                          std::string name = {}, Mesher mesher = Mesher::Cpu)
 {
     unsetenv("DISPLAY");
     render::HeadlessGlContext gl;
@@ -31,14 +35,28 @@ std::string renderBundled(const char* project, const QStringList& overrides, int
         overrides);
     if (!r.ok()) return "project did not load";
     Mesh mesh;
-    TerrainBuilder().build(*r.project, mesh);
+    render::GpuTerrainMesher gpu;
+    render::TerrainSource source;
+    if (mesher == Mesher::Gpu) {
+        if (!gpu.initialize()) return gpu.error();
+        gpu.request(*r.project);
+        gpu.finish();
+        source.gpu = &gpu;
+    } else {
+        TerrainBuilder().build(*r.project, mesh);
+        source.mesh = &mesh;
+    }
+    render::TextureCache cache(render::ColourConfig::bundled());
+    QStringList textureWarnings;
+    source.textures = render::loadTriplanarImages(*r.project, cache, textureWarnings);
+    if (!textureWarnings.isEmpty()) return textureWarnings.join(QLatin1Char('\n')).toStdString();
     render::RenderedImage image;
     // Through the bundled OCIO config, as `strata render` does.
     std::string warning;
-    if (std::string e = render::renderImage(*r.project, mesh, w, h, image, 4096,
-                                            render::ColourConfig::bundled(), &warning);
-        !e.empty())
-        return e;
+    const std::string e =
+        render::renderImage(*r.project, source, w, h, image, 4096, render::ColourConfig::bundled(), &warning);
+    gpu.release();
+    if (!e.empty()) return e;
     if (!warning.empty()) return warning;
     if (name.empty()) {
         name = project;
@@ -66,6 +84,53 @@ TEST(GoldenRender, CascadesNormals)
 TEST(GoldenRender, CascadesAmbientOcclusion)
 {
     EXPECT_EQ(renderBundled("cascades", {"view.debug=ao"}, 160, 180), "");
+}
+
+TEST(GoldenRender, CascadesTriplanarWeights)
+{
+    EXPECT_EQ(renderBundled("cascades", {"view.debug=triplanarWeights"}, 160, 180), "");
+}
+
+// The seed's figure 11: (a) midpoints and face normals, (b) midpoints and gradient normals, (c) linear
+// interpolation and gradient normals. A coarse grid so the facets show.
+const QStringList kFigure11 = {"grid.voxelsPerBlock=10", "material.technique=colour", "camera.distance=3.2"};
+
+TEST(GoldenRender, SphereFigure11aMidpointsFaceNormals)
+{
+    EXPECT_EQ(renderBundled("sphere",
+                            kFigure11 + QStringList{"mesh.interpolation=midpoint", "mesh.normals=face"}, 192,
+                            144, "sphere-figure11a"),
+              "");
+}
+
+TEST(GoldenRender, SphereFigure11bMidpointsGradientNormals)
+{
+    EXPECT_EQ(renderBundled("sphere", kFigure11 + QStringList{"mesh.interpolation=midpoint"}, 192, 144,
+                            "sphere-figure11b"),
+              "");
+}
+
+TEST(GoldenRender, SphereFigure11cLinearGradientNormals)
+{
+    EXPECT_EQ(renderBundled("sphere", kFigure11, 192, 144, "sphere-figure11c"), "");
+}
+
+// Parallax occlusion with self-shadowing on the terrain, close and at a grazing angle, across block seams
+// (the camera looks along walls and through an arch that span several blocks).
+TEST(GoldenRender, CascadesTriplanarParallaxAtAGrazingAngle)
+{
+    EXPECT_EQ(renderBundled("cascades",
+                            {"material.technique=occlusionShadowed", "material.heightFactor=0.08",
+                             "camera.target=0,-0.5,0", "camera.distance=2.2", "camera.pitch=6",
+                             "camera.yaw=20", "light.elevation=25"},
+                            256, 160, "cascades-parallax-grazing"),
+              "");
+}
+
+// Both meshers shade the same: the GPU mesh against the CPU mesh's golden.
+TEST(GoldenRender, GpuMesherMatchesTheCpuGolden)
+{
+    EXPECT_EQ(renderBundled("sphere", {}, 192, 144, "sphere", Mesher::Gpu), "");
 }
 
 // The comparison is not vacuous: a smaller sphere against the sphere's golden fails, and the output is

@@ -52,8 +52,11 @@ TEST_F(OffscreenRender, DrawsTheTerrainOverTheSky)
     RenderedImage img;
     ASSERT_EQ(renderImage(*project, *mesh, 160, 120, img), "");
     ASSERT_EQ(img.display.size(), size_t(160 * 120 * 4));
-    // The sphere fills the centre; the top-left corner is sky. Compare green (rock is bright there).
-    EXPECT_GT(int(at(img.display, 160, 80, 60, 1)), int(at(img.display, 160, 2, 2, 1)) + 8000);
+    // The sphere fills the centre; the top-left corner is sky. The sky is blue, the untextured rock grey.
+    auto blueness = [&](int x, int y) {
+        return int(at(img.display, 160, x, y, 2)) - int(at(img.display, 160, x, y, 0));
+    };
+    EXPECT_GT(blueness(2, 2), blueness(80, 60) + 8000);
     // Rows are top-down: the sky gradient is brighter at the top than the bottom.
     EXPECT_GT(at(img.display, 160, 2, 2, 2), at(img.display, 160, 2, 117, 2));
     EXPECT_EQ(at(img.display, 160, 3, 3, 3), 65535) << "opaque";

@@ -1,26 +1,36 @@
 #pragma once
-// Draws a terrain mesh with simple lighting and AO, with whatever GL context is current (a QOpenGLWidget's
-// or a headless EGL one). A frame is drawn in two steps, as every Strata renderer does:
+// Draws the terrain, with whatever GL context is current (a QOpenGLWidget's or a headless EGL one): the
+// GPU mesher's mesh, or a CPU mesh uploaded here, shaded by shaders/terrain.frag (triplanar texturing,
+// normal mapping and parallax per projection, sun, sky ambient scaled by AO, fog, debug views). A frame is
+// drawn in two steps, as every Strata renderer does:
 //   renderScene()  the scene into an internal scene-linear HDR target (RGBA16F, 4x multisampled, resolved),
 //   present()      the view transform from that target into the framebuffer the caller gives.
-// The foundation's renderer; the GPU terrain renderer replaces its scene step.
 
 #include "ColourConfig.h"
 #include "Mesh.h"
 #include "OcioDisplayPass.h"
+#include "Project.h"
 #include "ProjectSettings.h"
 #include "ShaderProgram.h"
+#include "TerrainTextures.h"
+#include "TextureUpload.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include <map>
 #include <string>
 
 namespace strata::render {
 
+class GpuTerrainMesher;
+
 struct PreviewFrame {
     CameraSettings camera;
     LightSettings light;
+    MaterialSettings material;
+    TriplanarSettings triplanar;
+    MeshNormals normals = MeshNormals::Gradient;
     DebugView debug = DebugView::Shaded;
     int width = 1; // the whole image
     int height = 1;
@@ -29,14 +39,22 @@ struct PreviewFrame {
     glm::ivec4 tile{0, 0, 0, 0};
 };
 
-class MeshPreviewRenderer {
+// The frame of a project's terrain view at a size: its camera, light, material, triplanar and debug view.
+PreviewFrame terrainFrame(const Project& project, int width, int height);
+
+class TerrainRenderer {
 public:
-    ~MeshPreviewRenderer();
+    ~TerrainRenderer();
 
     // With a context current; false with error() set when the context is too old. A shader that fails to
     // build is drawn with the error shader instead, with error() set and initialize() still true.
     bool initialize();
+    // The CPU mesh to draw; drawn unless a GPU mesher is set.
     void upload(const Mesh& mesh);
+    // Draws the GPU mesher's current mesh instead (nullptr: the uploaded mesh again). Not owned.
+    void setGpuMesher(const GpuTerrainMesher* mesher) { gpuMesher_ = mesher; }
+    // The images of the four projections; uploaded once per image.
+    void setTextures(const TriplanarImages& images);
     void renderScene(const PreviewFrame& frame);
     // The OCIO config whose display/view transforms present() applies; without one (or when the
     // project's display/view is not in it) a built-in filmic sRGB curve stands in, and colourError() says
@@ -52,7 +70,7 @@ public:
     void release();
 
     const std::string& error() const { return error_; }
-    size_t triangleCount() const { return indexCount_ / 3; }
+    size_t triangleCount() const;
     glm::ivec2 sceneSize() const { return sceneSize_; }
 
     static constexpr int kRequiredMajor = 4;
@@ -62,8 +80,9 @@ public:
 private:
     void ensureTargets(glm::ivec2 size);
     void releaseTargets();
+    GLuint textureFor(const std::shared_ptr<const TextureImage>& image, GLuint fallback);
 
-    ShaderProgram meshProgram_;
+    ShaderProgram terrainProgram_;
     ShaderProgram backgroundProgram_;
     ShaderProgram displayProgram_; // the built-in fallback
     std::shared_ptr<const ColourConfig> colourConfig_;
@@ -75,6 +94,10 @@ private:
     glm::ivec2 sceneSize_{0, 0};
     DebugView lastDebug_ = DebugView::Shaded;
     size_t indexCount_ = 0;
+    const GpuTerrainMesher* gpuMesher_ = nullptr;
+    TriplanarImages images_;
+    std::map<const TextureImage*, GpuTexture> textures_; // of images_
+    GpuTexture grey_, flatNormal_, flatHeight_;          // stand-ins for a projection with no set
     std::string error_;
 };
 

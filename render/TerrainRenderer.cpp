@@ -1,6 +1,8 @@
-#include "MeshPreviewRenderer.h"
+#include "TerrainRenderer.h"
 
+#include "GpuTerrainMesher.h"
 #include "OrbitCamera.h"
+#include "TerrainVertex.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -12,9 +14,23 @@
 
 namespace strata::render {
 
-MeshPreviewRenderer::~MeshPreviewRenderer() = default; // GL objects need release() with a context
+PreviewFrame terrainFrame(const Project& project, int width, int height)
+{
+    PreviewFrame f;
+    f.camera = project.camera;
+    f.light = project.light;
+    f.material = project.material;
+    f.triplanar = project.triplanar;
+    f.normals = project.mesh.normals;
+    f.debug = project.view.debug;
+    f.width = width;
+    f.height = height;
+    return f;
+}
 
-bool MeshPreviewRenderer::initialize()
+TerrainRenderer::~TerrainRenderer() = default; // GL objects need release() with a context
+
+bool TerrainRenderer::initialize()
 {
     error_.clear();
     const int version = epoxy_gl_version();
@@ -27,7 +43,7 @@ bool MeshPreviewRenderer::initialize()
     }
     // A program that fails to build is replaced by the error shader (magenta stripes) and reported;
     // the renderer keeps working.
-    for (auto [program, vs, fs] : {std::tuple{&meshProgram_, "mesh_preview.vert", "mesh_preview.frag"},
+    for (auto [program, vs, fs] : {std::tuple{&terrainProgram_, "terrain.vert", "terrain.frag"},
                                    std::tuple{&backgroundProgram_, "background.vert", "background.frag"},
                                    std::tuple{&displayProgram_, "fullscreen.vert", "display.frag"}}) {
         if (program->build(vs, fs)) continue;
@@ -38,40 +54,77 @@ bool MeshPreviewRenderer::initialize()
     glGenVertexArrays(1, &emptyVao_);
     glGenBuffers(1, &vertexBuffer_);
     glGenBuffers(1, &indexBuffer_);
-    glBindVertexArray(vao_);
-    glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer_);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
-    constexpr GLsizei stride = 7 * sizeof(float);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
-    glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
-    glBindVertexArray(0);
+    configureTerrainVertexArray(vao_);
+    auto solid = [](int channels, std::initializer_list<float> value) {
+        TextureImage image;
+        image.width = image.height = 1;
+        image.channels = channels;
+        image.pixels = value;
+        return uploadTexture(image);
+    };
+    grey_ = solid(3, {0.3f, 0.3f, 0.3f});
+    flatNormal_ = solid(3, {0.5f, 0.5f, 1.0f});
+    flatHeight_ = solid(1, {1.0f});
     return true;
 }
 
-void MeshPreviewRenderer::upload(const Mesh& mesh)
+void TerrainRenderer::upload(const Mesh& mesh)
 {
     if (!vao_) return;
-    std::vector<float> interleaved(mesh.vertexCount() * 7);
+    std::vector<TerrainVertex> vertices(mesh.vertexCount());
     for (size_t v = 0; v < mesh.vertexCount(); ++v) {
-        float* o = &interleaved[v * 7];
-        for (int a = 0; a < 3; ++a) o[a] = mesh.positions[v][a];
-        for (int a = 0; a < 3; ++a) o[3 + a] = mesh.normals[v][a];
-        o[6] = mesh.ao.empty() ? 1.0f : mesh.ao[v];
+        TerrainVertex& o = vertices[v];
+        for (int a = 0; a < 3; ++a) o.position[a] = mesh.positions[v][a];
+        for (int a = 0; a < 3; ++a) o.normal[a] = mesh.normals[v][a];
+        o.ao = mesh.ao.empty() ? 1.0f : mesh.ao[v];
+        o.unused = 0.0f;
     }
     glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(),
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(TerrainVertex)), vertices.data(),
                  GL_STATIC_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindVertexArray(vao_);
+    glBindVertexBuffer(0, vertexBuffer_, 0, sizeof(TerrainVertex));
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)),
                  mesh.indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
     indexCount_ = mesh.indices.size();
 }
 
-void MeshPreviewRenderer::ensureTargets(glm::ivec2 size)
+size_t TerrainRenderer::triangleCount() const
+{
+    return gpuMesher_ ? gpuMesher_->stats().triangles : indexCount_ / 3;
+}
+
+void TerrainRenderer::setTextures(const TriplanarImages& images)
+{
+    // Upload what is new, free what is no longer used.
+    std::map<const TextureImage*, GpuTexture> kept;
+    for (const ProjectionImages& p : images)
+        for (const auto& image : {p.albedo, p.normal, p.height}) {
+            if (!image || kept.count(image.get())) continue;
+            auto it = textures_.find(image.get());
+            if (it != textures_.end()) {
+                kept[image.get()] = it->second;
+                textures_.erase(it);
+            } else {
+                kept[image.get()] = uploadTexture(*image);
+            }
+        }
+    for (auto& [image, texture] : textures_) releaseTexture(texture);
+    textures_ = std::move(kept);
+    images_ = images;
+}
+
+GLuint TerrainRenderer::textureFor(const std::shared_ptr<const TextureImage>& image, GLuint fallback)
+{
+    if (!image) return fallback;
+    auto it = textures_.find(image.get());
+    return it == textures_.end() ? fallback : it->second.id;
+}
+
+void TerrainRenderer::ensureTargets(glm::ivec2 size)
 {
     if (size == sceneSize_ && framebuffer_) return;
     releaseTargets();
@@ -97,7 +150,7 @@ void MeshPreviewRenderer::ensureTargets(glm::ivec2 size)
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, sceneTexture_, 0);
 }
 
-void MeshPreviewRenderer::renderScene(const PreviewFrame& f)
+void TerrainRenderer::renderScene(const PreviewFrame& f)
 {
     const glm::ivec4 tile = f.tile.z > 0 ? f.tile : glm::ivec4(0, 0, f.width, f.height);
     ensureTargets({tile.z, tile.w});
@@ -116,10 +169,11 @@ void MeshPreviewRenderer::renderScene(const PreviewFrame& f)
     glDisable(GL_DEPTH_TEST);
     glUseProgram(backgroundProgram_.id());
     glUniform4f(backgroundProgram_.uniform("u_ndcRect"), lo.x, lo.y, hi.x, hi.y);
+    glUniform1f(backgroundProgram_.uniform("u_skyIntensity"), f.light.skyIntensity);
     glBindVertexArray(emptyVao_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 
-    if (indexCount_ > 0) {
+    if (triangleCount() > 0) {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glDisable(GL_CULL_FACE); // cut-open volumes show their inside at the grid boundary
@@ -136,16 +190,39 @@ void MeshPreviewRenderer::renderScene(const PreviewFrame& f)
         const float az = glm::radians(f.light.azimuth), el = glm::radians(f.light.elevation);
         const glm::vec3 sun(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
         const glm::vec3 eye = OrbitCamera::eye(f.camera);
-        glUseProgram(meshProgram_.id());
-        glUniformMatrix4fv(meshProgram_.uniform("u_viewProjection"), 1, GL_FALSE, glm::value_ptr(vp));
-        glUniform3fv(meshProgram_.uniform("u_eye"), 1, glm::value_ptr(eye));
-        glUniform3fv(meshProgram_.uniform("u_sunDirection"), 1, glm::value_ptr(sun));
-        const glm::vec3 sunColour = f.light.colour * f.light.intensity * 0.6f;
-        glUniform3fv(meshProgram_.uniform("u_sunColour"), 1, glm::value_ptr(sunColour));
-        glUniform1i(meshProgram_.uniform("u_debugView"), int(f.debug));
-        glUniform1f(meshProgram_.uniform("u_fogDensity"), 0.02f);
-        glBindVertexArray(vao_);
-        glDrawElements(GL_TRIANGLES, GLsizei(indexCount_), GL_UNSIGNED_INT, nullptr);
+        const ShaderProgram& p = terrainProgram_;
+        glUseProgram(p.id());
+        glUniformMatrix4fv(p.uniform("u_viewProjection"), 1, GL_FALSE, glm::value_ptr(vp));
+        glUniform3fv(p.uniform("u_eye"), 1, glm::value_ptr(eye));
+        glUniform3fv(p.uniform("u_sunDirection"), 1, glm::value_ptr(sun));
+        const glm::vec3 sunColour = f.light.colour * f.light.intensity;
+        glUniform3fv(p.uniform("u_sunColour"), 1, glm::value_ptr(sunColour));
+        glUniform1f(p.uniform("u_skyIntensity"), f.light.skyIntensity);
+        glUniform1f(p.uniform("u_fogDensity"), f.light.fogDensity);
+        glUniform1i(p.uniform("u_debugView"), int(f.debug));
+        glUniform1i(p.uniform("u_faceNormals"), f.normals == MeshNormals::Face ? 1 : 0);
+        glUniform1f(p.uniform("u_triplanarScale"), f.triplanar.scale);
+        glUniform1f(p.uniform("u_blendSharpness"), f.triplanar.blendSharpness);
+        glUniform1i(p.uniform("u_technique"), int(f.material.technique));
+        glUniform1f(p.uniform("u_heightFactor"), f.material.heightFactor);
+        glUniform1i(p.uniform("u_minLayers"), f.material.minLayers);
+        glUniform1i(p.uniform("u_maxLayers"), std::max(f.material.maxLayers, f.material.minLayers));
+        for (int projection = 0; projection < 4; ++projection) {
+            const ProjectionImages& images = images_[size_t(projection)];
+            const GLuint units[3] = {textureFor(images.albedo, grey_.id), textureFor(images.normal, flatNormal_.id),
+                                     textureFor(images.height, flatHeight_.id)};
+            for (int map = 0; map < 3; ++map) {
+                glActiveTexture(GL_TEXTURE0 + GLenum(projection * 3 + map));
+                glBindTexture(GL_TEXTURE_2D, units[map]);
+            }
+        }
+        glActiveTexture(GL_TEXTURE0);
+        if (gpuMesher_) {
+            gpuMesher_->draw();
+        } else {
+            glBindVertexArray(vao_);
+            glDrawElements(GL_TRIANGLES, GLsizei(indexCount_), GL_UNSIGNED_INT, nullptr);
+        }
     }
     glBindVertexArray(0);
     glUseProgram(0);
@@ -155,13 +232,13 @@ void MeshPreviewRenderer::renderScene(const PreviewFrame& f)
     glBlitFramebuffer(0, 0, tile.z, tile.w, 0, 0, tile.z, tile.w, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
-void MeshPreviewRenderer::setColourConfig(std::shared_ptr<const ColourConfig> config)
+void TerrainRenderer::setColourConfig(std::shared_ptr<const ColourConfig> config)
 {
     colourConfig_ = std::move(config);
     ocioPass_.release();
 }
 
-void MeshPreviewRenderer::present(GLuint framebuffer, const ColourSettings& colour)
+void TerrainRenderer::present(GLuint framebuffer, const ColourSettings& colour)
 {
     if (colourConfig_) {
         const std::string display = colour.display.toStdString(), view = colour.view.toStdString();
@@ -198,14 +275,14 @@ void MeshPreviewRenderer::present(GLuint framebuffer, const ColourSettings& colo
     glUseProgram(0);
 }
 
-void MeshPreviewRenderer::readScene(uint16_t* rgbaHalf)
+void TerrainRenderer::readScene(uint16_t* rgbaHalf)
 {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, sceneSize_.x, sceneSize_.y, GL_RGBA, GL_HALF_FLOAT, rgbaHalf);
 }
 
-void MeshPreviewRenderer::releaseTargets()
+void TerrainRenderer::releaseTargets()
 {
     if (msFramebuffer_) glDeleteFramebuffers(1, &msFramebuffer_);
     if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
@@ -216,13 +293,17 @@ void MeshPreviewRenderer::releaseTargets()
     sceneSize_ = {0, 0};
 }
 
-void MeshPreviewRenderer::release()
+void TerrainRenderer::release()
 {
-    meshProgram_.release();
+    terrainProgram_.release();
     backgroundProgram_.release();
     displayProgram_.release();
     ocioPass_.release();
     releaseTargets();
+    for (auto& [image, texture] : textures_) releaseTexture(texture);
+    textures_.clear();
+    images_ = {};
+    for (GpuTexture* t : {&grey_, &flatNormal_, &flatHeight_}) releaseTexture(*t);
     if (vertexBuffer_) glDeleteBuffers(1, &vertexBuffer_);
     if (indexBuffer_) glDeleteBuffers(1, &indexBuffer_);
     if (vao_) glDeleteVertexArrays(1, &vao_);

@@ -1,6 +1,5 @@
 #version 430 core
-// The foundation's terrain preview: the CPU mesh with its normals and per-vertex ambient occlusion.
-
+// The terrain mesh, from either mesher (render/TerrainVertex.h).
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_ao;

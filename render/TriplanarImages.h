@@ -1,0 +1,25 @@
+#pragma once
+// The images of a project's triplanar projections, through a TextureCache (OpenImageIO).
+
+#include "Project.h"
+#include "TerrainTextures.h"
+#include "TextureImage.h"
+
+#include <QStringList>
+
+namespace strata::render {
+
+// How each image of a texture set is read: albedo in its declared colour space, every other map as data.
+struct TextureSlot {
+    const QString* path;
+    QString colourSpace;
+    int channels;
+};
+std::array<TextureSlot, 5> textureSlots(const TextureSet& set); // albedo, normal, height, roughness, ao
+
+// Each projection's set by name; a name the project does not define is reported in `warnings` (by its JSON
+// key) and its projection drawn with neutral stand-ins. Missing files give the cache's placeholder and
+// warning.
+TriplanarImages loadTriplanarImages(const Project& project, TextureCache& cache, QStringList& warnings);
+
+} // namespace strata::render

@@ -1,0 +1,144 @@
+#version 430 core
+// Terrain shading: triplanar texturing with one texture set per projection (x, y-top, y-bottom, z), blend
+// weights from the normal (DESIGN.md), triplanar normal mapping in a tangent frame per projection plane
+// (whiteout blending), parallax per projection (parallax.glsl) with optional soft self-shadowing; a sun,
+// a sky ambient scaled by the vertex AO, distance fog. Scene-linear out; debug views write the values
+// shown as they are (the display pass passes them through).
+#include "parallax.glsl"
+#include "terrain_sky.glsl"
+
+in vec3 v_position;
+in vec3 v_normal;
+in float v_ao;
+
+uniform vec3 u_eye;
+uniform vec3 u_sunDirection; // towards the sun
+uniform vec3 u_sunColour;    // colour * intensity
+uniform float u_skyIntensity;
+uniform float u_fogDensity;
+uniform int u_debugView;     // DebugView: 0 shaded, 1 normals, 2 ambient occlusion, 3 triplanar weights
+uniform bool u_faceNormals;  // the seed's figure 11 (a): each triangle's own normal
+uniform float u_triplanarScale;
+uniform float u_blendSharpness;
+uniform int u_technique;
+uniform float u_heightFactor;
+uniform int u_minLayers;
+uniform int u_maxLayers;
+
+// Texture units 0..11: albedo, normal, height of the projections x, y-top, y-bottom, z.
+layout(binding = 0) uniform sampler2D u_albedoX;
+layout(binding = 1) uniform sampler2D u_normalX;
+layout(binding = 2) uniform sampler2D u_heightX;
+layout(binding = 3) uniform sampler2D u_albedoTop;
+layout(binding = 4) uniform sampler2D u_normalTop;
+layout(binding = 5) uniform sampler2D u_heightTop;
+layout(binding = 6) uniform sampler2D u_albedoBottom;
+layout(binding = 7) uniform sampler2D u_normalBottom;
+layout(binding = 8) uniform sampler2D u_heightBottom;
+layout(binding = 9) uniform sampler2D u_albedoZ;
+layout(binding = 10) uniform sampler2D u_normalZ;
+layout(binding = 11) uniform sampler2D u_heightZ;
+
+out vec4 o_colour;
+
+struct Sample {
+    vec3 albedo;
+    vec3 normal; // world space
+    float shadow;
+};
+
+// One projection: its uv is (p.t, p.b) * scale; a = its axis, signed towards the surface's side, so
+// (t, b, a) is right-handed and the texture is not mirrored on either side.
+Sample project(sampler2D albedoMap, sampler2D normalMap, sampler2D heightMap, vec3 p, vec3 n, vec3 t, vec3 b,
+               vec3 a, vec3 toEye, vec3 toSun)
+{
+    vec2 uv = vec2(dot(p, t), dot(p, b)) * u_triplanarScale;
+    vec2 dx = dFdx(uv), dy = dFdy(uv);
+    // The tangent frame of a planar projection on a surface with normal n: uv moves along t and b, depth
+    // goes along -n, so the offset is -depth * (V.t, V.b) / V.n.
+    vec3 view = vec3(dot(toEye, t), dot(toEye, b), dot(toEye, n));
+    float depth;
+    uv = strata_parallaxUv(u_technique, heightMap, uv, dx, dy, view, u_heightFactor, u_minLayers, u_maxLayers,
+                           depth);
+    Sample s;
+    s.albedo = textureGrad(albedoMap, uv, dx, dy).rgb;
+    s.normal = n;
+    s.shadow = 1.0;
+    if (u_technique >= STRATA_TECHNIQUE_NORMAL) {
+        vec3 tn = textureGrad(normalMap, uv, dx, dy).xyz * 2.0 - 1.0;
+        // Whiteout blending (Barré-Brisebois & Hill 2012) in the projection's frame.
+        s.normal = normalize(t * (tn.x + dot(n, t)) + b * (tn.y + dot(n, b)) + a * (abs(tn.z) * dot(n, a)));
+    }
+    if (u_technique == STRATA_TECHNIQUE_OCCLUSION_SHADOWED) {
+        vec3 light = vec3(dot(toSun, t), dot(toSun, b), dot(toSun, n));
+        s.shadow = strata_parallaxShadow(heightMap, uv, dx, dy, light, depth, u_heightFactor, u_minLayers,
+                                         u_maxLayers);
+    }
+    return s;
+}
+
+void main()
+{
+    vec3 n = normalize(v_normal);
+    if (u_faceNormals) {
+        vec3 face = normalize(cross(dFdx(v_position), dFdy(v_position)));
+        n = dot(face, n) < 0.0 ? -face : face;
+    }
+    if (!gl_FrontFacing) n = -n; // the inside of a volume cut open by the grid
+    vec3 w = pow(max((abs(n) - 0.2) * 7.0, 0.0), vec3(u_blendSharpness));
+    w /= max(w.x + w.y + w.z, 1e-6);
+    if (u_debugView == 1) {
+        o_colour = vec4(n * 0.5 + 0.5, 1.0);
+        return;
+    }
+    if (u_debugView == 2) {
+        o_colour = vec4(vec3(v_ao), 1.0);
+        return;
+    }
+    if (u_debugView == 3) {
+        o_colour = vec4(w, 1.0);
+        return;
+    }
+    vec3 toEye = normalize(u_eye - v_position);
+    vec3 toSun = normalize(u_sunDirection);
+    vec3 albedo = vec3(0.0), normal = vec3(0.0);
+    float shadow = 0.0;
+    // Projections with no weight cost nothing (their parallax loops are the expensive part).
+    if (w.x > 0.0) {
+        float s = sign(n.x);
+        Sample x = project(u_albedoX, u_normalX, u_heightX, v_position, n, vec3(0.0, 0.0, -s), vec3(0.0, 1.0, 0.0),
+                           vec3(s, 0.0, 0.0), toEye, toSun);
+        albedo += w.x * x.albedo;
+        normal += w.x * x.normal;
+        shadow += w.x * x.shadow;
+    }
+    if (w.y > 0.0) {
+        Sample y;
+        if (n.y >= 0.0)
+            y = project(u_albedoTop, u_normalTop, u_heightTop, v_position, n, vec3(1.0, 0.0, 0.0),
+                        vec3(0.0, 0.0, -1.0), vec3(0.0, 1.0, 0.0), toEye, toSun);
+        else
+            y = project(u_albedoBottom, u_normalBottom, u_heightBottom, v_position, n, vec3(1.0, 0.0, 0.0),
+                        vec3(0.0, 0.0, 1.0), vec3(0.0, -1.0, 0.0), toEye, toSun);
+        albedo += w.y * y.albedo;
+        normal += w.y * y.normal;
+        shadow += w.y * y.shadow;
+    }
+    if (w.z > 0.0) {
+        float s = sign(n.z);
+        Sample z = project(u_albedoZ, u_normalZ, u_heightZ, v_position, n, vec3(s, 0.0, 0.0), vec3(0.0, 1.0, 0.0),
+                           vec3(0.0, 0.0, s), toEye, toSun);
+        albedo += w.z * z.albedo;
+        normal += w.z * z.normal;
+        shadow += w.z * z.shadow;
+    }
+    normal = normalize(normal);
+    float sun = max(dot(normal, toSun), 0.0) * shadow;
+    // The sky: its hemisphere colour, dimmed by the vertex AO. AO also dims the sun a little, standing in
+    // for the cast shadows the terrain does not have.
+    vec3 sky = strata_skyColour(normal.y) * u_skyIntensity;
+    vec3 lit = albedo * (u_sunColour * sun * mix(0.6, 1.0, v_ao) + sky * v_ao);
+    float fog = 1.0 - exp(-u_fogDensity * length(v_position - u_eye));
+    lit = mix(lit, strata_skyColour(0.0) * u_skyIntensity, fog);
+    o_colour = vec4(lit, 1.0);
+}
