@@ -264,11 +264,11 @@ int renderCommand(const Options& o)
     for (const QString& w : textureWarnings) err() << "strata: warning: " << w << "\n";
 
     render::RenderedImage image;
-    const std::string e =
+    const std::string renderError =
         render::renderImage(*p, source, size->first, size->second, image, 4096, colour, &colourWarning);
     gpu.release();
-    if (!e.empty()) {
-        err() << "strata: render: " << QString::fromStdString(e) << "\n";
+    if (!renderError.empty()) {
+        err() << "strata: render: " << QString::fromStdString(renderError) << "\n";
         return kExitInvalid;
     }
     if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";

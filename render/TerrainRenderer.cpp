@@ -209,7 +209,8 @@ void TerrainRenderer::renderScene(const PreviewFrame& f)
         glUniform1i(p.uniform("u_maxLayers"), std::max(f.material.maxLayers, f.material.minLayers));
         for (int projection = 0; projection < 4; ++projection) {
             const ProjectionImages& images = images_[size_t(projection)];
-            const GLuint units[3] = {textureFor(images.albedo, grey_.id), textureFor(images.normal, flatNormal_.id),
+            const GLuint units[3] = {textureFor(images.albedo, grey_.id),
+                                     textureFor(images.normal, flatNormal_.id),
                                      textureFor(images.height, flatHeight_.id)};
             for (int map = 0; map < 3; ++map) {
                 glActiveTexture(GL_TEXTURE0 + GLenum(projection * 3 + map));

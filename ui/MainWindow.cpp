@@ -3,6 +3,7 @@
 #include "TerrainRebuilder.h"
 #include "TerrainViewport.h"
 #include "TextureLoader.h"
+#include "TriplanarImages.h"
 
 #include "ImageFile.h"
 #include "ProjectFile.h"
@@ -32,8 +33,12 @@ MainWindow::MainWindow(QWidget* parent)
     std::string colourWarning;
     const auto colour = render::ColourConfig::load(colourWarning);
     viewport_->setColourConfig(colour);
-    textures_ = new TextureLoader(std::make_shared<render::TextureCache>(colour), this);
+    textureCache_ = std::make_shared<render::TextureCache>(colour);
+    textures_ = new TextureLoader(textureCache_, this);
     connect(textures_, &TextureLoader::finished, this, [this](int loaded, const QStringList& warnings) {
+        // The loader filled the cache: picking the projections' images from it reads no file.
+        QStringList unused;
+        viewport_->setTextures(render::loadTriplanarImages(project_, *textureCache_, unused));
         textureStatus_ = warnings.isEmpty()
                              ? tr("%n texture image(s) loaded", nullptr, loaded)
                              : tr("%n texture image(s) loaded; shown as a checker: %1", nullptr, loaded)
@@ -166,6 +171,7 @@ bool MainWindow::openProject(const QString& path)
     setWindowTitle(tr("%1 - Strata").arg(QFileInfo(path).fileName()));
     viewport_->setCamera(project_.camera);
     viewport_->setLight(project_.light);
+    viewport_->setShading(project_);
     viewport_->setColour(project_.colour);
     viewport_->setDebugView(project_.view.debug);
     viewport_->setFallbackBounds(project_.grid.boundsMin, project_.grid.boundsMax);

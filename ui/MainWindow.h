@@ -16,6 +16,10 @@ namespace strata {
 struct Mesh;
 }
 
+namespace strata::render {
+class TextureCache;
+}
+
 namespace strata::ui {
 
 class TerrainRebuilder;
@@ -53,6 +57,7 @@ private:
     QString path_;
     TerrainViewport* viewport_ = nullptr;
     TerrainRebuilder* rebuilder_ = nullptr;
+    std::shared_ptr<strata::render::TextureCache> textureCache_;
     TextureLoader* textures_ = nullptr;
     QLabel* meshLabel_ = nullptr;
     QLabel* noticeLabel_ = nullptr;

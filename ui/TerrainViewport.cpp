@@ -62,6 +62,7 @@ void TerrainViewport::initializeGL()
     renderer_->setColourConfig(colourConfig_);
     glReady_ = true;
     meshDirty_ = mesh_ != nullptr;
+    texturesDirty_ = true;
 }
 
 void TerrainViewport::paintGL()
@@ -77,10 +78,17 @@ void TerrainViewport::paintGL()
         renderer_->upload(*mesh_);
         meshDirty_ = false;
     }
+    if (texturesDirty_) {
+        renderer_->setTextures(textures_);
+        texturesDirty_ = false;
+    }
     const qreal dpr = devicePixelRatioF();
     render::PreviewFrame f;
     f.camera = camera_;
     f.light = light_;
+    f.material = material_;
+    f.triplanar = triplanar_;
+    f.normals = normals_;
     f.debug = debug_;
     f.width = int(width() * dpr);
     f.height = int(height() * dpr);
@@ -91,6 +99,21 @@ void TerrainViewport::paintGL()
         lastColourError_ = colourError;
         Q_EMIT colourProblem(colourError); // empty: it is solved
     }
+}
+
+void TerrainViewport::setShading(const Project& project)
+{
+    material_ = project.material;
+    triplanar_ = project.triplanar;
+    normals_ = project.mesh.normals;
+    update();
+}
+
+void TerrainViewport::setTextures(const render::TriplanarImages& images)
+{
+    textures_ = images;
+    texturesDirty_ = true;
+    update();
 }
 
 void TerrainViewport::setMesh(std::shared_ptr<const Mesh> mesh)

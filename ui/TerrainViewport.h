@@ -3,7 +3,9 @@
 // (drag: orbit, shift-drag or middle-drag: pan, wheel: zoom; the window binds F to frameAll()).
 
 #include "Mesh.h"
+#include "Project.h"
 #include "ProjectSettings.h"
+#include "TerrainTextures.h"
 
 #include <QOpenGLWidget>
 
@@ -28,6 +30,10 @@ public:
     void setCamera(const CameraSettings& camera);
     const CameraSettings& camera() const { return camera_; }
     void setLight(const LightSettings& light);
+    // The project's material, triplanar and mesh-normal settings (shading only: no rebuild).
+    void setShading(const Project& project);
+    // The images the triplanar projections sample; uploaded at the next frame.
+    void setTextures(const render::TriplanarImages& images);
     void setColour(const ColourSettings& colour);
     // The OCIO config the final pass uses (MainWindow loads it once for the viewport and the textures).
     void setColourConfig(std::shared_ptr<const render::ColourConfig> config);
@@ -68,6 +74,11 @@ private:
     std::shared_ptr<const render::ColourConfig> colourConfig_;
     CameraSettings camera_;
     LightSettings light_;
+    MaterialSettings material_;
+    TriplanarSettings triplanar_;
+    MeshNormals normals_ = MeshNormals::Gradient;
+    render::TriplanarImages textures_;
+    bool texturesDirty_ = false;
     ColourSettings colour_;
     DebugView debug_ = DebugView::Shaded;
     glm::vec3 boundsLo_{-1.0f}, boundsHi_{1.0f};
