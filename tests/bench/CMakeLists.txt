@@ -13,3 +13,8 @@ if(VTK_FOUND)
   target_compile_definitions(strata_bench PRIVATE STRATA_HAVE_VTK_PEER)
   message(STATUS "strata_bench: with the VTK ${VTK_VERSION} Flying Edges peer")
 endif()
+
+# GPU marching cubes and the terrain frame, headless (EGL). A binary of its own: `make bench` runs both.
+add_executable(strata_gpu_bench GpuTerrainBench.cpp)
+target_link_libraries(strata_gpu_bench PRIVATE strata_render benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(strata_gpu_bench PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,116 @@
+// GPU marching cubes and the terrain frame, headless through EGL (llvmpipe here; the same binary runs
+// unchanged on a hardware driver). Each iteration ends with the GPU idle (finish() reads the counters
+// back; frames end with glFinish), so wall time is GPU time plus submission.
+
+#include "GpuTerrainMesher.h"
+#include "HeadlessGlContext.h"
+#include "OffscreenRender.h"
+#include "ProjectFile.h"
+#include "TerrainBuilder.h"
+#include "TerrainRenderer.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <memory>
+
+namespace strata {
+namespace {
+
+render::HeadlessGlContext& context()
+{
+    static render::HeadlessGlContext* gl = [] {
+        unsetenv("DISPLAY");
+        auto* c = new render::HeadlessGlContext;
+        if (!c->create()) {
+            std::fprintf(stderr, "GPU benchmarks: %s\n", c->error().c_str());
+            std::exit(1);
+        }
+        std::fprintf(stderr, "GPU benchmarks on %s\n", c->description().c_str());
+        return c;
+    }();
+    return *gl;
+}
+
+Project defaultProject()
+{
+    const ProjectLoad r = loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json"));
+    return *r.project;
+}
+
+// Every block of the default cascades volume (3 x 8 x 3 blocks of 48^3): density, edges, vertices with
+// AO, triangles. Each iteration changes the seed, as an edit of the density would.
+void GpuFullRebuild(benchmark::State& state)
+{
+    context();
+    Project p = defaultProject();
+    render::GpuTerrainMesher gpu;
+    if (!gpu.initialize()) state.SkipWithError(gpu.error().c_str());
+    gpu.request(p);
+    gpu.finish(); // sizes the pools
+    for (auto _ : state) {
+        p.density.seed = p.density.seed % 1000 + 1;
+        gpu.request(p);
+        gpu.finish();
+    }
+    state.counters["triangles"] = double(gpu.stats().triangles);
+    gpu.release();
+}
+BENCHMARK(GpuFullRebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One block of the default volume (its samples kept): what a local edit costs.
+void GpuOneBlockRebuild(benchmark::State& state)
+{
+    context();
+    const Project p = defaultProject();
+    render::GpuTerrainMesher gpu;
+    if (!gpu.initialize()) state.SkipWithError(gpu.error().c_str());
+    gpu.request(p);
+    gpu.finish();
+    // A block on the surface: the middle of the volume.
+    const int block = (p.grid.blocksY / 2 * p.grid.blocksX) + p.grid.blocksX / 2 +
+                      p.grid.blocksX * p.grid.blocksY * (p.grid.blocksZ / 2);
+    for (auto _ : state) {
+        gpu.rebuildBlock(block);
+        gpu.finish();
+    }
+    gpu.release();
+}
+BENCHMARK(GpuOneBlockRebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A frame of the default view (scene, 4x MSAA resolve, OCIO display pass) at the argument's size.
+void TerrainFrame(benchmark::State& state)
+{
+    context();
+    const Project p = defaultProject();
+    render::GpuTerrainMesher gpu;
+    if (!gpu.initialize()) state.SkipWithError(gpu.error().c_str());
+    gpu.request(p);
+    gpu.finish();
+    render::TerrainRenderer renderer;
+    renderer.initialize();
+    renderer.setGpuMesher(&gpu);
+    renderer.setColourConfig(render::ColourConfig::bundled());
+    const int w = int(state.range(0)), h = int(state.range(1));
+    GLuint fbo = 0, tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, w, h);
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    const render::PreviewFrame f = render::terrainFrame(p, w, h);
+    for (auto _ : state) {
+        renderer.renderScene(f);
+        renderer.present(fbo, p.colour);
+        glFinish();
+    }
+    glDeleteFramebuffers(1, &fbo);
+    glDeleteTextures(1, &tex);
+    renderer.release();
+    gpu.release();
+}
+BENCHMARK(TerrainFrame)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+} // namespace
+} // namespace strata
