@@ -71,6 +71,24 @@ GLuint compile(GLenum stage, const ShaderSource& src, const std::string& name, s
     return s;
 }
 
+// Links and deletes the compiled shaders; 0 with `error` set on failure.
+GLuint link(std::initializer_list<GLuint> shaders, const std::string& name, std::string& error)
+{
+    const GLuint p = glCreateProgram();
+    for (GLuint s : shaders) glAttachShader(p, s);
+    glLinkProgram(p);
+    for (GLuint s : shaders) glDeleteShader(s);
+    GLint ok = 0, length = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (ok) return p;
+    glGetProgramiv(p, GL_INFO_LOG_LENGTH, &length);
+    std::string log(size_t(std::max(length, 1)), '\0');
+    glGetProgramInfoLog(p, length, nullptr, log.data());
+    error = name + ": link failed:\n" + log.c_str();
+    glDeleteProgram(p);
+    return 0;
+}
+
 } // namespace
 
 ShaderSource loadShaderSource(const std::string& name, std::string& error)
@@ -134,24 +152,8 @@ bool ShaderProgram::build(const std::string& vertexName, const ShaderSource& fs,
         glDeleteShader(v);
         return false;
     }
-    const GLuint p = glCreateProgram();
-    glAttachShader(p, v);
-    glAttachShader(p, f);
-    glLinkProgram(p);
-    glDeleteShader(v);
-    glDeleteShader(f);
-    GLint ok = 0, length = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        glGetProgramiv(p, GL_INFO_LOG_LENGTH, &length);
-        std::string log(size_t(std::max(length, 1)), '\0');
-        glGetProgramInfoLog(p, length, nullptr, log.data());
-        error_ = vertexName + " + " + fragmentName + ": link failed:\n" + log.c_str();
-        glDeleteProgram(p);
-        return false;
-    }
-    program_ = p;
-    return true;
+    program_ = link({v, f}, vertexName + " + " + fragmentName, error_);
+    return program_ != 0;
 }
 
 bool ShaderProgram::buildCompute(const std::string& computeName, const std::string& defines)
@@ -167,22 +169,8 @@ bool ShaderProgram::buildCompute(const std::string& computeName, const std::stri
     }
     const GLuint c = compile(GL_COMPUTE_SHADER, cs, computeName, error_);
     if (!c) return false;
-    const GLuint p = glCreateProgram();
-    glAttachShader(p, c);
-    glLinkProgram(p);
-    glDeleteShader(c);
-    GLint ok = 0, length = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        glGetProgramiv(p, GL_INFO_LOG_LENGTH, &length);
-        std::string log(size_t(std::max(length, 1)), '\0');
-        glGetProgramInfoLog(p, length, nullptr, log.data());
-        error_ = computeName + ": link failed:\n" + log.c_str();
-        glDeleteProgram(p);
-        return false;
-    }
-    program_ = p;
-    return true;
+    program_ = link({c}, computeName, error_);
+    return program_ != 0;
 }
 
 } // namespace strata::render
