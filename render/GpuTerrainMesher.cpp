@@ -139,11 +139,6 @@ bool GpuTerrainMesher::initialize()
     return true;
 }
 
-glm::vec3 GpuTerrainMesher::boundsMax() const
-{
-    return geometry_.position(geometry_.points.x - 1, geometry_.points.y - 1, geometry_.points.z - 1);
-}
-
 bool GpuTerrainMesher::longRangeFromFunction() const
 {
     using L = Limits::LongRange;
@@ -254,68 +249,55 @@ int GpuTerrainMesher::request(const Project& project)
         fieldKeys_.assign(size_t(blockCount), 0);
     }
 
-    std::vector<int> dirty;
+    std::vector<int> dirty, unsampled;
     for (int b = 0; b < blockCount; ++b) {
         if (state_[size_t(b)].key == keys[size_t(b)]) continue;
         dirty.push_back(b);
-        if (fieldKeys_[size_t(b)] != fieldKeys[size_t(b)]) {
-            build_.densityQueue.push_back(b);
-            fieldKeys_[size_t(b)] = fieldKeys[size_t(b)]; // once dispatched, the samples are the new ones
-        }
+        if (fieldKeys_[size_t(b)] != fieldKeys[size_t(b)]) unsampled.push_back(b);
     }
     if (dirty.empty()) return 0;
-
+    startBuild(std::move(keys), dirty);
+    build_.fieldKeys = std::move(fieldKeys);
+    build_.densityQueue = std::move(unsampled);
     build_.sampled = int(build_.densityQueue.size());
-    build_.active = true;
-    build_.start = std::chrono::steady_clock::now();
-    build_.keys = std::move(keys);
-    build_.queue = dirty;
-    build_.rebuilt = dirty;
-    std::vector<uint32_t> vertexNeed(static_cast<size_t>(blockCount)),
-        indexNeed(static_cast<size_t>(blockCount));
-    std::vector<bool> copy(size_t(blockCount), true);
-    const auto fresh = uint32_t(limits_.initialVerticesPerFace * float((cells_ + 1) * (cells_ + 1)));
-    for (int b = 0; b < blockCount; ++b) {
-        const BlockState& s = state_[size_t(b)];
-        vertexNeed[size_t(b)] = s.vertices;
-        indexNeed[size_t(b)] = s.indices;
-    }
-    for (int b : dirty) {
-        const BlockState& s = state_[size_t(b)];
-        copy[size_t(b)] = false;
-        // An edit changes a block's mesh a little: room for a quarter more than it had.
-        const bool seen = s.key != 0;
-        vertexNeed[size_t(b)] = seen ? s.vertices + s.vertices / 4 + 256 : fresh;
-        indexNeed[size_t(b)] = seen ? s.indices + s.indices / 4 + 1536 : fresh * 6;
-    }
-    std::vector<Range> frontRanges(static_cast<size_t>(blockCount));
-    for (int b = 0; b < blockCount; ++b) frontRanges[size_t(b)] = state_[size_t(b)].range;
-    layoutBackPool(vertexNeed, indexNeed, &front_, &frontRanges, copy);
     return int(dirty.size());
 }
 
 void GpuTerrainMesher::rebuildBlock(int block)
 {
     if (build_.active || block < 0 || size_t(block) >= state_.size()) return;
-    const size_t n = state_.size();
+    std::vector<uint64_t> keys(state_.size());
+    for (size_t b = 0; b < state_.size(); ++b) keys[b] = state_[b].key;
+    startBuild(std::move(keys), {block});
+}
+
+void GpuTerrainMesher::startBuild(std::vector<uint64_t> keys, const std::vector<int>& blocks)
+{
     build_ = Build{};
     build_.active = true;
     build_.start = std::chrono::steady_clock::now();
-    build_.keys.resize(n);
+    build_.keys = std::move(keys);
+    build_.queue = blocks;
+    build_.rebuilt = blocks;
+    // Blocks kept are copied as they are; blocks rebuilt get room for a quarter more than they had (an
+    // edit changes a mesh a little), or a guess from the block's size when they never had a mesh.
+    const size_t n = state_.size();
     std::vector<uint32_t> vertexNeed(n), indexNeed(n);
     std::vector<Range> frontRanges(n);
     std::vector<bool> copy(n, true);
     for (size_t b = 0; b < n; ++b) {
-        build_.keys[b] = state_[b].key;
         vertexNeed[b] = state_[b].vertices;
         indexNeed[b] = state_[b].indices;
         frontRanges[b] = state_[b].range;
     }
-    copy[size_t(block)] = false;
-    vertexNeed[size_t(block)] += vertexNeed[size_t(block)] / 4 + 256;
-    indexNeed[size_t(block)] += indexNeed[size_t(block)] / 4 + 1536;
-    build_.queue = {block};
-    build_.rebuilt = {block};
+    const auto fresh = uint32_t(limits_.initialVerticesPerFace * float((cells_ + 1) * (cells_ + 1)));
+    for (int b : blocks) {
+        const BlockState& s = state_[size_t(b)];
+        const bool seen = s.key != 0;
+        copy[size_t(b)] = false;
+        vertexNeed[size_t(b)] = seen ? s.vertices + s.vertices / 4 + 256 : fresh;
+        indexNeed[size_t(b)] = seen ? s.indices + s.indices / 4 + 1536 : fresh * 6;
+    }
     layoutBackPool(vertexNeed, indexNeed, &front_, &frontRanges, copy);
 }
 
@@ -352,28 +334,20 @@ void GpuTerrainMesher::layoutBackPool(const std::vector<uint32_t>& vertexNeed,
                      GL_DYNAMIC_COPY);
     }
     const Pool& from = source == &back_ ? old : *source;
-    if (from.vertices) {
-        for (size_t b = 0; b < n; ++b) {
-            if (!copy[b]) continue;
-            const Range& s = (*sourceRanges)[b];
-            const Range& d = build_.ranges[b];
-            if (vertexNeed[b] > 0) {
-                glBindBuffer(GL_COPY_READ_BUFFER, from.vertices);
-                glBindBuffer(GL_COPY_WRITE_BUFFER, back_.vertices);
-                glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER,
-                                    GLintptr(s.firstVertex) * GLintptr(sizeof(TerrainVertex)),
-                                    GLintptr(d.firstVertex) * GLintptr(sizeof(TerrainVertex)),
-                                    GLsizeiptr(vertexNeed[b]) * GLsizeiptr(sizeof(TerrainVertex)));
-            }
-            if (indexNeed[b] > 0) {
-                glBindBuffer(GL_COPY_READ_BUFFER, from.indices);
-                glBindBuffer(GL_COPY_WRITE_BUFFER, back_.indices);
-                glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER,
-                                    GLintptr(s.firstIndex) * GLintptr(sizeof(uint32_t)),
-                                    GLintptr(d.firstIndex) * GLintptr(sizeof(uint32_t)),
-                                    GLsizeiptr(indexNeed[b]) * GLsizeiptr(sizeof(uint32_t)));
-            }
-        }
+    auto copyRange = [](GLuint src, GLuint dst, uint32_t srcFirst, uint32_t dstFirst, uint32_t count,
+                        size_t elementSize) {
+        if (count == 0) return;
+        glBindBuffer(GL_COPY_READ_BUFFER, src);
+        glBindBuffer(GL_COPY_WRITE_BUFFER, dst);
+        glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, GLintptr(srcFirst * elementSize),
+                            GLintptr(dstFirst * elementSize), GLsizeiptr(count * elementSize));
+    };
+    for (size_t b = 0; b < n && from.vertices; ++b) {
+        if (!copy[b]) continue;
+        const Range &s = (*sourceRanges)[b], &d = build_.ranges[b];
+        copyRange(from.vertices, back_.vertices, s.firstVertex, d.firstVertex, vertexNeed[b],
+                  sizeof(TerrainVertex));
+        copyRange(from.indices, back_.indices, s.firstIndex, d.firstIndex, indexNeed[b], sizeof(uint32_t));
     }
     glBindBuffer(GL_COPY_READ_BUFFER, 0);
     glBindBuffer(GL_COPY_WRITE_BUFFER, 0);
@@ -408,16 +382,21 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kIndicesBinding, back_.indices);
     glBindBufferBase(GL_UNIFORM_BUFFER, kTablesBinding, tables_);
 
-    auto run = [&](const ShaderProgram& p, int extent) {
+    // mc_common.glsl's uniforms.
+    auto use = [&](const ShaderProgram& p) {
         glUseProgram(p.id());
         glUniform3iv(p.uniform("u_points"), 1, &geometry_.points.x);
         glUniform3fv(p.uniform("u_gridOrigin"), 1, &geometry_.origin.x);
         glUniform3fv(p.uniform("u_gridSpacing"), 1, &geometry_.spacing.x);
         glUniform1i(p.uniform("u_cells"), cells_);
         glUniform1i(p.uniform("u_jobCount"), k);
+    };
+    auto run = [&](const ShaderProgram& p, int extent) {
+        use(p);
         glDispatchCompute(groups(extent, k), 1, 1);
     };
     if (densityPass) {
+        for (int b : blocks) fieldKeys_[size_t(b)] = build_.fieldKeys[size_t(b)];
         run(densityPass_, cells_ + 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         glUseProgram(0);
@@ -426,8 +405,7 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     if (build_.coarseStale && !longRangeFromFunction()) {
         // All the batches' samples are in (density passes come first): subsample them once per build.
         const ShaderProgram& cp = coarsePass_;
-        glUseProgram(cp.id());
-        glUniform3iv(cp.uniform("u_points"), 1, &geometry_.points.x);
+        use(cp);
         glUniform3iv(cp.uniform("u_coarsePoints"), 1, &coarseGeometry_.points.x);
         glUniform1i(cp.uniform("u_coarseStride"), AoRayPlan::kLongRangeStride);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCoarseBinding, coarse_);
@@ -461,11 +439,7 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     const glm::vec3 h = geometry_.spacing;
     const AoRayPlan plan = aoRayPlan(ao_, std::min({h.x, h.y, h.z}));
     const ShaderProgram& vp = vertexPass_;
-    glUseProgram(vp.id());
-    glUniform3iv(vp.uniform("u_points"), 1, &geometry_.points.x);
-    glUniform3fv(vp.uniform("u_gridOrigin"), 1, &geometry_.origin.x);
-    glUniform3fv(vp.uniform("u_gridSpacing"), 1, &geometry_.spacing.x);
-    glUniform1i(vp.uniform("u_cells"), cells_);
+    use(vp);
     const glm::vec3 halfInverse = 0.5f / h, inverse = 1.0f / h; // as the CPU rounds them
     glUniform3fv(vp.uniform("u_halfInverseSpacing"), 1, &halfInverse.x);
     glUniform3fv(vp.uniform("u_inverseSpacing"), 1, &inverse.x);
@@ -480,7 +454,6 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     glUniform1f(vp.uniform("u_aoStrength"), ao_.strength);
     glUniform1i(vp.uniform("u_longRangeFunction"), longRangeFromFunction() ? 1 : 0);
     glUniform3iv(vp.uniform("u_coarsePoints"), 1, &coarseGeometry_.points.x);
-    glUniform3fv(vp.uniform("u_coarseSpacing"), 1, &coarseGeometry_.spacing.x);
     const glm::vec3 coarseInverse = 1.0f / coarseGeometry_.spacing;
     glUniform3fv(vp.uniform("u_coarseInverseSpacing"), 1, &coarseInverse.x);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kAoBinding, aoDirections_);

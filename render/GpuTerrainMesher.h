@@ -85,9 +85,6 @@ public:
     bool longRangeFromFunction() const;
     // The current mesh on the CPU (tests): blocks concatenated, vertices on block seams repeated.
     Mesh readBack() const;
-    // The bounds of the current mesh's grid.
-    glm::vec3 boundsMin() const { return geometry_.origin; }
-    glm::vec3 boundsMax() const;
 
     void release();
 
@@ -106,10 +103,11 @@ private:
     };
     struct Build {
         bool active = false;
-        std::vector<uint64_t> keys;
-        std::vector<int> densityQueue; // blocks whose samples must be evaluated
-        std::vector<int> queue;        // blocks still to mesh
-        std::vector<int> rebuilt;      // every block this build runs
+        std::vector<uint64_t> keys;      // per block, the mesh's inputs
+        std::vector<uint64_t> fieldKeys; // per block, the samples' inputs
+        std::vector<int> densityQueue;   // blocks whose samples must be evaluated
+        std::vector<int> queue;          // blocks still to mesh
+        std::vector<int> rebuilt;        // every block this build runs
         std::vector<Range> ranges;
         std::vector<uint32_t> vertices, indices; // counts read back, per block
         GLsync fence = nullptr;
@@ -120,6 +118,7 @@ private:
     };
 
     bool configure(const Project& project);
+    void startBuild(std::vector<uint64_t> keys, const std::vector<int>& blocks);
     void layoutBackPool(const std::vector<uint32_t>& vertexNeed, const std::vector<uint32_t>& indexNeed,
                         const Pool* copyFrom, const std::vector<Range>* copyRanges,
                         const std::vector<bool>& copyBlock);
@@ -139,7 +138,8 @@ private:
     bool softwareRenderer_ = false;
     size_t edgeVertexBytes_ = 0, countersBytes_ = 0, fieldBytes_ = 0, vertexListBytes_ = 0, coarseBytes_ = 0;
     GridGeometry coarseGeometry_;
-    std::vector<uint64_t> fieldKeys_; // what each block's samples in field_ were evaluated for
+    std::vector<uint64_t> fieldKeys_; // what each block's samples in field_ were evaluated for (set
+                                      // when the density pass is dispatched)
     Pool front_, back_;
 
     // The configured request.

@@ -25,7 +25,6 @@ layout(std430, binding = 7) readonly buffer CoarseField
 };
 uniform bool u_longRangeFunction;
 uniform ivec3 u_coarsePoints;
-uniform vec3 u_coarseSpacing;
 uniform vec3 u_coarseInverseSpacing;
 
 uniform vec3 u_halfInverseSpacing; // 0.5 / spacing and 1 / spacing, rounded on the CPU as it rounds them

@@ -185,6 +185,29 @@ TEST_F(GpuTerrain, OnlyTheBlocksWhoseInputsChangedAreRebuilt)
     gpu.release();
 }
 
+// A density edit superseded before its samples were evaluated must not leave them counted as evaluated: an
+// occlusion edit on top of it still needs the new density.
+TEST_F(GpuTerrain, ADensityEditSupersededBeforeSamplingIsStillSampled)
+{
+    Project p = bundled("sphere");
+    GpuTerrainMesher gpu;
+    ASSERT_TRUE(gpu.initialize());
+    gpu.request(p);
+    gpu.finish();
+    p.density.radius = 0.5f;
+    gpu.request(p); // no step: nothing dispatched
+    p.ao.strength = 0.5f;
+    gpu.request(p);
+    gpu.finish();
+    GpuTerrainMesher fresh;
+    ASSERT_TRUE(fresh.initialize());
+    fresh.request(p);
+    fresh.finish();
+    EXPECT_EQ(gpu.stats().triangles, fresh.stats().triangles);
+    gpu.release();
+    fresh.release();
+}
+
 TEST_F(GpuTerrain, ABlockThatOutgrowsItsRangeIsRunAgainBeforeTheSwap)
 {
     const Project p = bundled("torus");
