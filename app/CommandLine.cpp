@@ -1,6 +1,7 @@
 #include "CommandLine.h"
 
 #include "ColourConfig.h"
+#include "GlDriver.h"
 #include "GpuTerrainMesher.h"
 #include "HeadlessGlContext.h"
 #include "ImageFile.h"
@@ -239,15 +240,16 @@ int renderCommand(const Options& o)
 
     // The mesh from the mesher the choice names (the GPU's stays on the GPU).
     render::GpuTerrainMesher gpu;
-    const bool gpuReady = gpu.initialize();
-    const render::MesherChoice choice =
-        render::chooseMesher(o.mesher.toStdString(), gpuReady ? std::string() : gpu.error(),
-                             reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+    render::MesherChoice choice = render::chooseMesher(o.mesher.toStdString(), render::glRendererName());
+    if (choice.kind == render::MesherKind::Gpu && !gpu.initialize())
+        choice = render::gpuUnavailable(gpu.error());
     render::TerrainSource source;
     Mesh mesh;
     double meshMs = 0;
     size_t triangles = 0;
-    if (choice.kind == render::MesherKind::Gpu && gpu.request(*p) >= 0) {
+    if (choice.kind == render::MesherKind::Gpu && gpu.request(*p) < 0)
+        choice = render::gpuUnavailable(gpu.error());
+    if (choice.kind == render::MesherKind::Gpu) {
         gpu.finish();
         source.gpu = &gpu;
         meshMs = gpu.stats().lastRebuildMs;

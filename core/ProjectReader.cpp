@@ -261,15 +261,17 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
         }
     // Triplanar slots naming no texture set render as the placeholder: worth a warning, not a refusal.
     QSet<QString> names;
-    for (const auto& t : p.textureSets) names.insert(t.name);
-    const std::pair<const char*, const QString*> slots[] = {{"triplanar.x", &p.triplanar.x},
-                                                            {"triplanar.yTop", &p.triplanar.yTop},
-                                                            {"triplanar.yBottom", &p.triplanar.yBottom},
-                                                            {"triplanar.z", &p.triplanar.z}};
-    for (const auto& [key, name] : slots)
+    QStringList listed;
+    for (const auto& t : p.textureSets) {
+        names.insert(t.name);
+        listed << t.name;
+    }
+    for (const auto& [key, name] : triplanarSlots(p.triplanar))
         if (!p.textureSets.empty() && !names.contains(*name))
-            result.warnings.push_back(
-                {QString::fromLatin1(key), QStringLiteral("no texture set named \"%1\"").arg(*name)});
+            result.warnings.push_back({QString::fromLatin1(key),
+                                       QStringLiteral("no texture set named \"%1\" (the project's sets: %2); "
+                                                      "that projection is drawn untextured")
+                                           .arg(*name, listed.join(QStringLiteral(", ")))});
     if (result.errors.empty()) result.project = std::move(p);
     return result;
 }

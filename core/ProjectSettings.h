@@ -5,6 +5,7 @@
 #include <QString>
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <vector>
 
 namespace strata {
@@ -78,6 +79,19 @@ struct TriplanarSettings {
     float scale{};
     bool operator==(const TriplanarSettings&) const = default;
 };
+
+// The four projections in the order the renderer binds them (x, y-top, y-bottom, z), with their keys.
+struct TriplanarSlot {
+    const char* key;
+    const QString* setName;
+};
+inline std::array<TriplanarSlot, 4> triplanarSlots(const TriplanarSettings& t)
+{
+    return {{{"triplanar.x", &t.x},
+             {"triplanar.yTop", &t.yTop},
+             {"triplanar.yBottom", &t.yBottom},
+             {"triplanar.z", &t.z}}};
+}
 
 struct CameraSettings {
     glm::vec3 target{};

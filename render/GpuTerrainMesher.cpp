@@ -1,6 +1,7 @@
 #include "GpuTerrainMesher.h"
 
 #include "AmbientOcclusion.h"
+#include "GlDriver.h"
 #include "MarchingCubesTables.h"
 #include "TerrainVertex.h"
 
@@ -121,9 +122,7 @@ bool GpuTerrainMesher::initialize()
     field_ = makeBuffer();
     coarse_ = makeBuffer();
     vertexList_ = makeBuffer();
-    const std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    softwareRenderer_ =
-        renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+    softwareRenderer_ = isSoftwareRenderer(glRendererName());
     aoDirections_ = makeBuffer();
     jobs_ = makeBuffer();
     counters_ = makeBuffer();

@@ -1,5 +1,7 @@
 #include "MesherChoice.h"
 
+#include "GlDriver.h"
+
 #include <cstdlib>
 
 namespace strata::render {
@@ -9,19 +11,25 @@ bool isMesherName(const std::string& name)
     return name == "auto" || name == "gpu" || name == "cpu";
 }
 
-MesherChoice chooseMesher(std::string requested, const std::string& gpuError, const std::string& glRenderer)
+MesherChoice chooseMesher(std::string requested, const std::string& glRenderer)
 {
+    std::string note;
     if (requested.empty()) {
         const char* env = std::getenv("STRATA_MESHER");
+        if (env && !isMesherName(env))
+            note = " ($STRATA_MESHER=" + std::string(env) + " is not auto, gpu or cpu; auto used)";
         requested = env && isMesherName(env) ? env : "auto";
     }
     if (requested == "cpu") return {MesherKind::Cpu, "CPU mesher (as requested)"};
-    if (!gpuError.empty()) return {MesherKind::Cpu, "CPU mesher: " + gpuError};
     if (requested == "gpu") return {MesherKind::Gpu, "GPU mesher (as requested)"};
-    const bool software =
-        glRenderer.find("llvmpipe") != std::string::npos || glRenderer.find("softpipe") != std::string::npos;
-    if (software) return {MesherKind::Cpu, "CPU mesher: faster than compute on " + glRenderer};
-    return {MesherKind::Gpu, "GPU mesher"};
+    if (isSoftwareRenderer(glRenderer))
+        return {MesherKind::Cpu, "CPU mesher: faster than compute on " + glRenderer + note};
+    return {MesherKind::Gpu, "GPU mesher" + note};
+}
+
+MesherChoice gpuUnavailable(const std::string& error)
+{
+    return {MesherKind::Cpu, "CPU mesher: " + error};
 }
 
 } // namespace strata::render

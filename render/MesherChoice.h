@@ -1,8 +1,9 @@
 #pragma once
 // Which mesher makes the terrain: the GPU's compute marching cubes or the CPU's. "auto" takes the GPU on
 // hardware drivers and the CPU on software ones (llvmpipe), where the CPU mesher is several times faster
-// (docs/benchmarks.md); an explicit choice is honoured, and the GPU falls back to the CPU when compute is
-// unavailable. The reason is for the status bar and the command line.
+// (docs/benchmarks.md); an explicit choice is honoured. Decided before the GPU mesher is built (its
+// programs cost start-up time); when it then fails to start, gpuUnavailable() gives the CPU fallback.
+// The reason is for the status bar and the command line.
 
 #include <string>
 
@@ -15,9 +16,11 @@ struct MesherChoice {
     std::string reason;
 };
 
-// `requested`: "auto", "gpu" or "cpu" (empty: $STRATA_MESHER, else auto). `gpuError`: why the GPU mesher
-// cannot run, empty when it can; `glRenderer`: GL_RENDERER.
-MesherChoice chooseMesher(std::string requested, const std::string& gpuError, const std::string& glRenderer);
+// `requested`: "auto", "gpu" or "cpu" (empty: $STRATA_MESHER, else auto; a $STRATA_MESHER that is none
+// of these is named in the reason and auto used). `glRenderer`: GL_RENDERER.
+MesherChoice chooseMesher(std::string requested, const std::string& glRenderer);
+// The CPU mesher, because the GPU one could not start.
+MesherChoice gpuUnavailable(const std::string& error);
 
 // Whether `name` is one of auto, gpu, cpu.
 bool isMesherName(const std::string& name);

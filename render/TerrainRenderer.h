@@ -9,6 +9,7 @@
 #include "ColourConfig.h"
 #include "Mesh.h"
 #include "OcioDisplayPass.h"
+#include "PreviewFrame.h"
 #include "Project.h"
 #include "ProjectSettings.h"
 #include "ShaderProgram.h"
@@ -24,23 +25,6 @@
 namespace strata::render {
 
 class GpuTerrainMesher;
-
-struct PreviewFrame {
-    CameraSettings camera;
-    LightSettings light;
-    MaterialSettings material;
-    TriplanarSettings triplanar;
-    MeshNormals normals = MeshNormals::Gradient;
-    DebugView debug = DebugView::Shaded;
-    int width = 1; // the whole image
-    int height = 1;
-    // The part of the whole image this frame draws (x, y, width, height in pixels, y up), for renders
-    // larger than the GL limits; the whole image by default (a zero width).
-    glm::ivec4 tile{0, 0, 0, 0};
-};
-
-// The frame of a project's terrain view at a size: its camera, light, material, triplanar and debug view.
-PreviewFrame terrainFrame(const Project& project, int width, int height);
 
 class TerrainRenderer {
 public:

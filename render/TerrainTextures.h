@@ -13,7 +13,7 @@ struct ProjectionImages {
     std::shared_ptr<const TextureImage> albedo, normal, height;
 };
 
-enum TriplanarProjection { kProjectionX = 0, kProjectionTop = 1, kProjectionBottom = 2, kProjectionZ = 3 };
+// In triplanarSlots() order: x, y-top, y-bottom, z (core/ProjectSettings.h).
 using TriplanarImages = std::array<ProjectionImages, 4>;
 
 } // namespace strata::render

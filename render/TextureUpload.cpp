@@ -1,5 +1,7 @@
 #include "TextureUpload.h"
 
+#include "GlDriver.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -10,8 +12,7 @@ namespace {
 
 bool anisotropyWorthIt()
 {
-    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    if (renderer && std::string(renderer).find("llvmpipe") != std::string::npos) return false;
+    if (isSoftwareRenderer(glRendererName())) return false;
     return epoxy_gl_version() >= 46 || epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic") ||
            epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic");
 }

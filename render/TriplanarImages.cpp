@@ -13,22 +13,13 @@ std::array<TextureSlot, 5> textureSlots(const TextureSet& set)
 TriplanarImages loadTriplanarImages(const Project& project, TextureCache& cache, QStringList& warnings)
 {
     TriplanarImages images;
-    const std::pair<const char*, const QString*> projections[4] = {
-        {"triplanar.x", &project.triplanar.x},
-        {"triplanar.yTop", &project.triplanar.yTop},
-        {"triplanar.yBottom", &project.triplanar.yBottom},
-        {"triplanar.z", &project.triplanar.z}};
-    for (size_t i = 0; i < 4; ++i) {
-        const auto [key, name] = projections[i];
+    const auto slots = triplanarSlots(project.triplanar);
+    for (size_t i = 0; i < slots.size(); ++i) {
         const TextureSet* set = nullptr;
         for (const TextureSet& s : project.textureSets)
-            if (s.name == *name) set = &s;
-        if (!set) {
-            if (!project.textureSets.empty() || !name->isEmpty())
-                warnings << QStringLiteral("%1: no texture set named \"%2\"").arg(QLatin1String(key), *name);
-            continue;
-        }
-        const auto slots = textureSlots(*set);
+            if (s.name == *slots[i].setName) set = &s;
+        if (!set) continue; // the project reader warns about the name, by its key
+        const auto maps = textureSlots(*set);
         auto get = [&](const TextureSlot& slot) {
             if (slot.path->isEmpty()) return std::shared_ptr<const TextureImage>();
             QString warning;
@@ -36,9 +27,9 @@ TriplanarImages loadTriplanarImages(const Project& project, TextureCache& cache,
             if (!warning.isEmpty()) warnings << warning;
             return image;
         };
-        images[i].albedo = get(slots[0]);
-        images[i].normal = get(slots[1]);
-        images[i].height = get(slots[2]);
+        images[i].albedo = get(maps[0]);
+        images[i].normal = get(maps[1]);
+        images[i].height = get(maps[2]);
     }
     return images;
 }

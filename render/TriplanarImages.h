@@ -17,9 +17,8 @@ struct TextureSlot {
 };
 std::array<TextureSlot, 5> textureSlots(const TextureSet& set); // albedo, normal, height, roughness, ao
 
-// Each projection's set by name; a name the project does not define is reported in `warnings` (by its JSON
-// key) and its projection drawn with neutral stand-ins. Missing files give the cache's placeholder and
-// warning.
+// Each projection's set by name; a projection whose name the project does not define (loadProject warns
+// about it) is drawn with neutral stand-ins. Missing files give the cache's placeholder and its warning.
 TriplanarImages loadTriplanarImages(const Project& project, TextureCache& cache, QStringList& warnings);
 
 } // namespace strata::render

@@ -49,11 +49,14 @@ struct Sample {
 
 // One projection: its uv is (p.t, p.b) * scale; a = its axis, signed towards the surface's side, so
 // (t, b, a) is right-handed and the texture is not mirrored on either side.
-Sample project(sampler2D albedoMap, sampler2D normalMap, sampler2D heightMap, vec3 p, vec3 n, vec3 t, vec3 b,
-               vec3 a, vec3 toEye, vec3 toSun)
+// `dpdx`, `dpdy`: the position's screen derivatives, taken in uniform control flow by main() (projections
+// are skipped per pixel, and derivatives inside such branches are undefined).
+Sample project(sampler2D albedoMap, sampler2D normalMap, sampler2D heightMap, vec3 p, vec3 dpdx, vec3 dpdy,
+               vec3 n, vec3 t, vec3 b, vec3 a, vec3 toEye, vec3 toSun)
 {
     vec2 uv = vec2(dot(p, t), dot(p, b)) * u_triplanarScale;
-    vec2 dx = dFdx(uv), dy = dFdy(uv);
+    vec2 dx = vec2(dot(dpdx, t), dot(dpdx, b)) * u_triplanarScale;
+    vec2 dy = vec2(dot(dpdy, t), dot(dpdy, b)) * u_triplanarScale;
     // The tangent frame of a planar projection on a surface with normal n: uv moves along t and b, depth
     // goes along -n, so the offset is -depth * (V.t, V.b) / V.n.
     vec3 view = vec3(dot(toEye, t), dot(toEye, b), dot(toEye, n));
@@ -80,8 +83,9 @@ Sample project(sampler2D albedoMap, sampler2D normalMap, sampler2D heightMap, ve
 void main()
 {
     vec3 n = normalize(v_normal);
+    vec3 dpdx = dFdx(v_position), dpdy = dFdy(v_position);
     if (u_faceNormals) {
-        vec3 face = normalize(cross(dFdx(v_position), dFdy(v_position)));
+        vec3 face = normalize(cross(dpdx, dpdy));
         n = dot(face, n) < 0.0 ? -face : face;
     }
     if (!gl_FrontFacing) n = -n; // the inside of a volume cut open by the grid
@@ -106,7 +110,7 @@ void main()
     // Projections with no weight cost nothing (their parallax loops are the expensive part).
     if (w.x > 0.0) {
         float s = sign(n.x);
-        Sample x = project(u_albedoX, u_normalX, u_heightX, v_position, n, vec3(0.0, 0.0, -s), vec3(0.0, 1.0, 0.0),
+        Sample x = project(u_albedoX, u_normalX, u_heightX, v_position, dpdx, dpdy, n, vec3(0.0, 0.0, -s), vec3(0.0, 1.0, 0.0),
                            vec3(s, 0.0, 0.0), toEye, toSun);
         albedo += w.x * x.albedo;
         normal += w.x * x.normal;
@@ -115,10 +119,10 @@ void main()
     if (w.y > 0.0) {
         Sample y;
         if (n.y >= 0.0)
-            y = project(u_albedoTop, u_normalTop, u_heightTop, v_position, n, vec3(1.0, 0.0, 0.0),
+            y = project(u_albedoTop, u_normalTop, u_heightTop, v_position, dpdx, dpdy, n, vec3(1.0, 0.0, 0.0),
                         vec3(0.0, 0.0, -1.0), vec3(0.0, 1.0, 0.0), toEye, toSun);
         else
-            y = project(u_albedoBottom, u_normalBottom, u_heightBottom, v_position, n, vec3(1.0, 0.0, 0.0),
+            y = project(u_albedoBottom, u_normalBottom, u_heightBottom, v_position, dpdx, dpdy, n, vec3(1.0, 0.0, 0.0),
                         vec3(0.0, 0.0, 1.0), vec3(0.0, -1.0, 0.0), toEye, toSun);
         albedo += w.y * y.albedo;
         normal += w.y * y.normal;
@@ -126,7 +130,7 @@ void main()
     }
     if (w.z > 0.0) {
         float s = sign(n.z);
-        Sample z = project(u_albedoZ, u_normalZ, u_heightZ, v_position, n, vec3(s, 0.0, 0.0), vec3(0.0, 1.0, 0.0),
+        Sample z = project(u_albedoZ, u_normalZ, u_heightZ, v_position, dpdx, dpdy, n, vec3(s, 0.0, 0.0), vec3(0.0, 1.0, 0.0),
                            vec3(0.0, 0.0, s), toEye, toSun);
         albedo += w.z * z.albedo;
         normal += w.z * z.normal;

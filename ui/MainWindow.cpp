@@ -36,9 +36,10 @@ MainWindow::MainWindow(QWidget* parent)
     textureCache_ = std::make_shared<render::TextureCache>(colour);
     textures_ = new TextureLoader(textureCache_, this);
     connect(textures_, &TextureLoader::finished, this, [this](int loaded, const QStringList& warnings) {
-        // The loader filled the cache: picking the projections' images from it reads no file.
-        QStringList unused;
-        viewport_->setTextures(render::loadTriplanarImages(project_, *textureCache_, unused));
+        // The loader filled the cache and reported its files: picking the projections' images from it
+        // reads no file and has nothing new to say.
+        QStringList reported;
+        viewport_->setTextures(render::loadTriplanarImages(project_, *textureCache_, reported));
         textureStatus_ = warnings.isEmpty()
                              ? tr("%n texture image(s) loaded", nullptr, loaded)
                              : tr("%n texture image(s) loaded; shown as a checker: %1", nullptr, loaded)

@@ -24,8 +24,8 @@ TerrainViewport::TerrainViewport(QWidget* parent)
 {
     // Until a project arrives, its defaults (an empty display name would be a colour error).
     const Project defaults = Project::defaults();
-    camera_ = defaults.camera;
-    light_ = defaults.light;
+    frame_.camera = defaults.camera;
+    frame_.light = defaults.light;
     colour_ = defaults.colour;
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
@@ -83,13 +83,7 @@ void TerrainViewport::paintGL()
         texturesDirty_ = false;
     }
     const qreal dpr = devicePixelRatioF();
-    render::PreviewFrame f;
-    f.camera = camera_;
-    f.light = light_;
-    f.material = material_;
-    f.triplanar = triplanar_;
-    f.normals = normals_;
-    f.debug = debug_;
+    render::PreviewFrame f = frame_;
     f.width = int(width() * dpr);
     f.height = int(height() * dpr);
     renderer_->renderScene(f);
@@ -103,9 +97,9 @@ void TerrainViewport::paintGL()
 
 void TerrainViewport::setShading(const Project& project)
 {
-    material_ = project.material;
-    triplanar_ = project.triplanar;
-    normals_ = project.mesh.normals;
+    frame_.material = project.material;
+    frame_.triplanar = project.triplanar;
+    frame_.normals = project.mesh.normals;
     update();
 }
 
@@ -125,13 +119,13 @@ void TerrainViewport::setMesh(std::shared_ptr<const Mesh> mesh)
 
 void TerrainViewport::setCamera(const CameraSettings& camera)
 {
-    camera_ = camera;
+    frame_.camera = camera;
     update();
 }
 
 void TerrainViewport::setLight(const LightSettings& light)
 {
-    light_ = light;
+    frame_.light = light;
     update();
 }
 
@@ -154,7 +148,7 @@ void TerrainViewport::setColourConfig(std::shared_ptr<const render::ColourConfig
 
 void TerrainViewport::setDebugView(DebugView view)
 {
-    debug_ = view;
+    frame_.debug = view;
     update();
 }
 
@@ -174,16 +168,16 @@ void TerrainViewport::frameAll()
             hi = glm::max(hi, p);
         }
     }
-    CameraSettings c = camera_;
+    CameraSettings c = frame_.camera;
     OrbitCamera::frame(c, lo, hi, float(width()) / float(std::max(height(), 1)));
     changeCamera(c);
 }
 
 void TerrainViewport::changeCamera(const CameraSettings& c)
 {
-    camera_ = c;
+    frame_.camera = c;
     update();
-    Q_EMIT cameraChanged(camera_);
+    Q_EMIT cameraChanged(frame_.camera);
 }
 
 void TerrainViewport::mousePressEvent(QMouseEvent* e)
@@ -198,7 +192,7 @@ void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
     const QPoint p = e->position().toPoint();
     const QPoint d = p - lastMouse_;
     lastMouse_ = p;
-    CameraSettings c = camera_;
+    CameraSettings c = frame_.camera;
     const bool pan = (e->buttons() & Qt::MiddleButton) || (e->modifiers() & Qt::ShiftModifier);
     if (pan)
         OrbitCamera::pan(c, float(d.x()), float(d.y()), float(height()));
@@ -214,7 +208,7 @@ void TerrainViewport::mouseReleaseEvent(QMouseEvent*)
 
 void TerrainViewport::wheelEvent(QWheelEvent* e)
 {
-    CameraSettings c = camera_;
+    CameraSettings c = frame_.camera;
     OrbitCamera::zoom(c, float(e->angleDelta().y()) / 120.0f);
     changeCamera(c);
 }

@@ -3,6 +3,7 @@
 // (drag: orbit, shift-drag or middle-drag: pan, wheel: zoom; the window binds F to frameAll()).
 
 #include "Mesh.h"
+#include "PreviewFrame.h"
 #include "Project.h"
 #include "ProjectSettings.h"
 #include "TerrainTextures.h"
@@ -28,7 +29,7 @@ public:
 
     void setMesh(std::shared_ptr<const Mesh> mesh);
     void setCamera(const CameraSettings& camera);
-    const CameraSettings& camera() const { return camera_; }
+    const CameraSettings& camera() const { return frame_.camera; }
     void setLight(const LightSettings& light);
     // The project's material, triplanar and mesh-normal settings (shading only: no rebuild).
     void setShading(const Project& project);
@@ -38,7 +39,7 @@ public:
     // The OCIO config the final pass uses (MainWindow loads it once for the viewport and the textures).
     void setColourConfig(std::shared_ptr<const render::ColourConfig> config);
     void setDebugView(DebugView view);
-    DebugView debugView() const { return debug_; }
+    DebugView debugView() const { return frame_.debug; }
     // Targets the mesh's bounds (the grid's when there is no mesh).
     void frameAll();
     void setFallbackBounds(glm::vec3 lo, glm::vec3 hi);
@@ -72,15 +73,10 @@ private:
     QString glError_;
     QString lastColourError_;
     std::shared_ptr<const render::ColourConfig> colourConfig_;
-    CameraSettings camera_;
-    LightSettings light_;
-    MaterialSettings material_;
-    TriplanarSettings triplanar_;
-    MeshNormals normals_ = MeshNormals::Gradient;
+    render::PreviewFrame frame_; // everything but the size, which paintGL() sets
     render::TriplanarImages textures_;
     bool texturesDirty_ = false;
     ColourSettings colour_;
-    DebugView debug_ = DebugView::Shaded;
     glm::vec3 boundsLo_{-1.0f}, boundsHi_{1.0f};
     QPoint lastMouse_;
     bool dragging_ = false;

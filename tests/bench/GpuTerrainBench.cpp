@@ -34,20 +34,31 @@ render::HeadlessGlContext& context()
 
 Project defaultProject()
 {
-    const ProjectLoad r = loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json"));
+    const ProjectLoad r =
+        loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json"));
     return *r.project;
+}
+
+// A GPU mesher with the project's mesh made (pools sized), on the benchmarks' context.
+bool readyMesher(render::GpuTerrainMesher& gpu, const Project& p, benchmark::State& state)
+{
+    context();
+    if (!gpu.initialize()) {
+        state.SkipWithError(gpu.error().c_str());
+        return false;
+    }
+    gpu.request(p);
+    gpu.finish();
+    return true;
 }
 
 // Every block of the default cascades volume (3 x 8 x 3 blocks of 48^3): density, edges, vertices with
 // AO, triangles. Each iteration changes the seed, as an edit of the density would.
 void GpuFullRebuild(benchmark::State& state)
 {
-    context();
     Project p = defaultProject();
     render::GpuTerrainMesher gpu;
-    if (!gpu.initialize()) state.SkipWithError(gpu.error().c_str());
-    gpu.request(p);
-    gpu.finish(); // sizes the pools
+    if (!readyMesher(gpu, p, state)) return;
     for (auto _ : state) {
         p.density.seed = p.density.seed % 1000 + 1;
         gpu.request(p);
@@ -61,12 +72,9 @@ BENCHMARK(GpuFullRebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 // One block of the default volume (its samples kept): what a local edit costs.
 void GpuOneBlockRebuild(benchmark::State& state)
 {
-    context();
     const Project p = defaultProject();
     render::GpuTerrainMesher gpu;
-    if (!gpu.initialize()) state.SkipWithError(gpu.error().c_str());
-    gpu.request(p);
-    gpu.finish();
+    if (!readyMesher(gpu, p, state)) return;
     // A block on the surface: the middle of the volume.
     const int block = (p.grid.blocksY / 2 * p.grid.blocksX) + p.grid.blocksX / 2 +
                       p.grid.blocksX * p.grid.blocksY * (p.grid.blocksZ / 2);
@@ -81,12 +89,9 @@ BENCHMARK(GpuOneBlockRebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 // A frame of the default view (scene, 4x MSAA resolve, OCIO display pass) at the argument's size.
 void TerrainFrame(benchmark::State& state)
 {
-    context();
     const Project p = defaultProject();
     render::GpuTerrainMesher gpu;
-    if (!gpu.initialize()) state.SkipWithError(gpu.error().c_str());
-    gpu.request(p);
-    gpu.finish();
+    if (!readyMesher(gpu, p, state)) return;
     render::TerrainRenderer renderer;
     renderer.initialize();
     renderer.setGpuMesher(&gpu);

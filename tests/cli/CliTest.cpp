@@ -13,10 +13,12 @@ struct CommandResult {
     QString out, err;
 };
 
-CommandResult strata(const QStringList& args)
+CommandResult strata(const QStringList& args, const QStringList& extraEnvironment = {})
 {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const QString& kv : extraEnvironment)
+        env.insert(kv.section(QLatin1Char('='), 0, 0), kv.section(QLatin1Char('='), 1));
     env.remove("DISPLAY");
     env.remove("WAYLAND_DISPLAY");
     env.remove("QT_QPA_PLATFORM");
@@ -84,7 +86,8 @@ TEST(Cli, RenderWritesImagesHeadless)
 {
     QTemporaryDir dir;
     const QString png = dir.filePath("sphere.png");
-    const CommandResult r = strata({"render", kSphere, "-o", png, "--size", "200x150", "--set", "density.radius=0.5"});
+    const CommandResult r =
+        strata({"render", kSphere, "-o", png, "--size", "200x150", "--set", "density.radius=0.5"});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains("200x150"));
     QFile f(png);
@@ -94,9 +97,13 @@ TEST(Cli, RenderWritesImagesHeadless)
     EXPECT_TRUE(bytes.contains("strata:project")) << "the project travels in a text chunk";
     EXPECT_TRUE(bytes.contains("\"radius\": 0.5")) << "with the override applied";
     for (const char* name : {"a.exr", "b.tif", "c.jpg"})
-        EXPECT_EQ(strata({"render", kSphere, "-o", dir.filePath(QLatin1String(name)), "--size", "32x32"}).exitCode, 0)
+        EXPECT_EQ(
+            strata({"render", kSphere, "-o", dir.filePath(QLatin1String(name)), "--size", "32x32"}).exitCode,
+            0)
             << name;
-    EXPECT_EQ(strata({"render", kSphere, "-o", dir.filePath("d.exr"), "--size", "32x32", "--depth", "32"}).exitCode, 0);
+    EXPECT_EQ(
+        strata({"render", kSphere, "-o", dir.filePath("d.exr"), "--size", "32x32", "--depth", "32"}).exitCode,
+        0);
 }
 
 TEST(Cli, RenderRefusesBadRequests)
@@ -107,14 +114,33 @@ TEST(Cli, RenderRefusesBadRequests)
     EXPECT_EQ(zero.exitCode, 2);
     EXPECT_TRUE(zero.err.contains("each side must be from 1 to 8192 pixels")) << zero.err.toStdString();
     EXPECT_EQ(strata({"render", kSphere, "-o", png, "--size", "9000x9000"}).exitCode, 2);
-    EXPECT_TRUE(strata({"render", kSphere, "-o", png, "--size", "big"}).err.contains("expected WIDTHxHEIGHT"));
-    EXPECT_TRUE(strata({"render", kSphere, "-o", dir.filePath("x.bmp")}).err.contains("unknown image format"));
+    EXPECT_TRUE(
+        strata({"render", kSphere, "-o", png, "--size", "big"}).err.contains("expected WIDTHxHEIGHT"));
+    EXPECT_TRUE(
+        strata({"render", kSphere, "-o", dir.filePath("x.bmp")}).err.contains("unknown image format"));
     EXPECT_TRUE(strata({"render", kSphere, "-o", png, "--view", "materials"}).err.contains("not built yet"));
-    const CommandResult depth = strata({"render", kSphere, "-o", dir.filePath("x.jpg"), "--size", "8x8", "--depth", "16"});
+    const CommandResult depth =
+        strata({"render", kSphere, "-o", dir.filePath("x.jpg"), "--size", "8x8", "--depth", "16"});
     EXPECT_EQ(depth.exitCode, 1);
     EXPECT_TRUE(depth.err.contains("16-bit is not available for .jpg"));
     EXPECT_FALSE(QFile::exists(png)) << "nothing written by refused requests";
     EXPECT_EQ(strata({"render", kSphere, "-o", png, "--set", "density.radius=-1"}).exitCode, 1);
+}
+
+TEST(Cli, RenderSaysWhichMesherMadeTheTerrain)
+{
+    QTemporaryDir dir;
+    const QString png = dir.filePath("m.png");
+    const QStringList base = {"render", kSphere, "-o", png, "--size", "32x32"};
+    EXPECT_TRUE(strata(base + QStringList{"--mesher", "gpu"}).out.contains("GPU mesher (as requested)"));
+    EXPECT_TRUE(strata(base + QStringList{"--mesher", "cpu"}).out.contains("CPU mesher (as requested)"));
+    const CommandResult bad = strata(base + QStringList{"--mesher", "fast"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_TRUE(bad.err.contains("--mesher: expected auto, gpu or cpu, got 'fast'")) << bad.err.toStdString();
+    const CommandResult env = strata(base, {"STRATA_MESHER=fast"});
+    EXPECT_EQ(env.exitCode, 0) << env.err.toStdString();
+    EXPECT_TRUE(env.out.contains("$STRATA_MESHER=fast is not auto, gpu or cpu; auto used"))
+        << env.out.toStdString();
 }
 
 TEST(Cli, TheStudioWithoutADisplaySaysSoInsteadOfCrashing)

@@ -315,3 +315,23 @@ TEST(ProjectFile, OverridesAreTypedAndValidatedLikeTheFile)
 
 } // namespace
 } // namespace strata
+
+namespace strata {
+namespace {
+
+TEST(ProjectFile, ATriplanarSlotNamingNoSetIsAWarningThatListsTheSets)
+{
+    const ProjectLoad r =
+        loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json"),
+                    {QStringLiteral("triplanar.yTop=granite")});
+    ASSERT_TRUE(r.ok()) << "a warning, not a refusal";
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].path, QStringLiteral("triplanar.yTop"));
+    EXPECT_TRUE(r.warnings[0].message.contains(QStringLiteral("\"granite\"")))
+        << r.warnings[0].message.toStdString();
+    EXPECT_TRUE(r.warnings[0].message.contains(QStringLiteral("rock, moss")))
+        << r.warnings[0].message.toStdString();
+}
+
+} // namespace
+} // namespace strata

@@ -1,0 +1,28 @@
+#pragma once
+// What one terrain frame shows, GL-free (the viewport keeps one between frames).
+
+#include "Project.h"
+#include "ProjectSettings.h"
+
+#include <glm/vec4.hpp>
+
+namespace strata::render {
+
+struct PreviewFrame {
+    CameraSettings camera;
+    LightSettings light;
+    MaterialSettings material;
+    TriplanarSettings triplanar;
+    MeshNormals normals = MeshNormals::Gradient;
+    DebugView debug = DebugView::Shaded;
+    int width = 1; // the whole image
+    int height = 1;
+    // The part of the whole image this frame draws (x, y, width, height in pixels, y up), for renders
+    // larger than the GL limits; the whole image by default (a zero width).
+    glm::ivec4 tile{0, 0, 0, 0};
+};
+
+// The frame of a project's terrain view at a size: its camera, light, material, triplanar and debug view.
+PreviewFrame terrainFrame(const Project& project, int width, int height);
+
+} // namespace strata::render
