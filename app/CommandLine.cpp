@@ -151,12 +151,19 @@ int validate(const Options& o)
     return 0;
 }
 
-// The project (with --set, --no-ao) and its CPU mesh; nullopt when the project is invalid.
-std::optional<Project> loadAndMesh(const Options& o, Mesh& mesh, TerrainBuildStats& stats)
+// The project with --set and --no-ao applied; nullopt when it is invalid.
+std::optional<Project> loadForMeshing(const Options& o)
 {
     std::optional<Project> p = load(o);
+    if (p && !o.ambientOcclusion) p->ao.strength = 0.0f;
+    return p;
+}
+
+// The project and its CPU mesh; nullopt when the project is invalid.
+std::optional<Project> loadAndMesh(const Options& o, Mesh& mesh, TerrainBuildStats& stats)
+{
+    std::optional<Project> p = loadForMeshing(o);
     if (!p) return std::nullopt;
-    if (!o.ambientOcclusion) p->ao.strength = 0.0f;
     TerrainBuilder builder;
     stats = builder.build(*p, mesh, o.threads);
     return p;
@@ -168,6 +175,10 @@ int mesh(const Options& o)
         return usage(QStringLiteral("mesh: where to? (strata mesh PROJECT -o FILE.obj|.ply)"));
     if (!meshFormatForPath(o.output))
         return usage(QStringLiteral("mesh: %1: unknown mesh format (use .obj or .ply)").arg(o.output));
+    if (!o.mesher.isEmpty() && o.mesher != QLatin1String("cpu"))
+        return usage(QStringLiteral("mesh: --mesher %1: mesh export runs on the CPU mesher (only render "
+                                    "takes --mesher)")
+                         .arg(o.mesher));
     Mesh m;
     TerrainBuildStats s;
     if (!loadAndMesh(o, m, s)) return kExitInvalid;
@@ -231,9 +242,8 @@ int renderCommand(const Options& o)
         err() << "strata: render: " << QString::fromStdString(gl.error()) << "\n";
         return kExitInvalid;
     }
-    std::optional<Project> p = load(o);
+    const std::optional<Project> p = loadForMeshing(o);
     if (!p) return kExitInvalid;
-    if (!o.ambientOcclusion) p->ao.strength = 0.0f;
     std::string colourWarning;
     const auto colour = render::ColourConfig::load(colourWarning);
     if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";

@@ -137,6 +137,9 @@ TEST(Cli, RenderSaysWhichMesherMadeTheTerrain)
     const CommandResult bad = strata(base + QStringList{"--mesher", "fast"});
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_TRUE(bad.err.contains("--mesher: expected auto, gpu or cpu, got 'fast'")) << bad.err.toStdString();
+    const CommandResult mesh = strata({"mesh", kSphere, "-o", dir.filePath("m.obj"), "--mesher", "gpu"});
+    EXPECT_EQ(mesh.exitCode, 2);
+    EXPECT_TRUE(mesh.err.contains("mesh export runs on the CPU mesher")) << mesh.err.toStdString();
     const CommandResult env = strata(base, {"STRATA_MESHER=fast"});
     EXPECT_EQ(env.exitCode, 0) << env.err.toStdString();
     EXPECT_TRUE(env.out.contains("$STRATA_MESHER=fast is not auto, gpu or cpu; auto used"))
