@@ -207,8 +207,7 @@ bool GpuTerrainMesher::configure(const Project& project)
         countersBytes_ = counterBytes;
     }
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, jobs_);
-    // Density batches take every changed block at once (they need no scratch).
-    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(size_t(blockCount) * sizeof(GpuJob)), nullptr,
+    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(size_t(batch_) * sizeof(GpuJob)), nullptr,
                  GL_DYNAMIC_DRAW);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     return true;
@@ -473,7 +472,7 @@ bool GpuTerrainMesher::step(double budgetMs)
     for (std::vector<int>* queue : {&build_.densityQueue, &build_.queue}) {
         const bool density = queue == &build_.densityQueue;
         while (!queue->empty()) {
-            const size_t k = std::min(queue->size(), density ? queue->size() : size_t(batch_));
+            const size_t k = std::min(queue->size(), size_t(batch_));
             const std::vector<int> batch(queue->begin(), queue->begin() + ptrdiff_t(k));
             queue->erase(queue->begin(), queue->begin() + ptrdiff_t(k));
             dispatchBatch(batch, density);

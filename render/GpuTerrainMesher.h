@@ -17,6 +17,7 @@
 // range before the swap.
 
 #include "GpuDensity.h"
+#include "GpuMeshStats.h"
 #include "Mesh.h"
 #include "Project.h"
 #include "ScalarField.h"
@@ -31,22 +32,13 @@
 
 namespace strata::render {
 
-struct GpuMeshStats {
-    size_t vertices = 0;
-    size_t triangles = 0;
-    int blocks = 0;
-    int blocksRebuilt = 0;    // by the last finished request
-    int blocksRetried = 0;    // of those, run again with a larger range
-    int blocksSampled = 0;    // of those, with their density evaluated again (not for an occlusion edit)
-    double lastRebuildMs = 0; // request to swap, wall time
-};
-
 class GpuTerrainMesher {
 public:
     struct Limits {
         // Scratch memory for one batch of blocks (field textures and edge tables); also bounds the batch.
         size_t scratchBytes = size_t(256) << 20;
-        int maxBatchBlocks = 0; // 0: as many as the scratch allows
+        // Blocks per dispatch, 0: as many as the scratch allows. Fewer give shorter slices to step().
+        int maxBatchBlocks = 0;
         // Vertex capacity of a block never built before, per (cells + 1)^2; indices get 6 per vertex.
         float initialVerticesPerFace = 4.0f;
         // Where long occlusion rays sample: the density function (Geiss), or every 4th sample of the field

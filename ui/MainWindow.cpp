@@ -48,9 +48,8 @@ MainWindow::MainWindow(QWidget* parent)
     });
 
     meshLabel_ = new QLabel(tr("No project"), this);
-    mesherLabel_ = new QLabel(tr("CPU mesher"), this);
-    mesherLabel_->setToolTip(
-        tr("The terrain is polygonised on the CPU; the GPU mesher arrives with the terrain renderer."));
+    mesherLabel_ = new QLabel(this);
+    mesherLabel_->setObjectName(QStringLiteral("mesher"));
     busy_ = new QProgressBar(this);
     busy_->setRange(0, 0); // indeterminate: a build has no meaningful percentage
     busy_->setMaximumWidth(120);
@@ -73,6 +72,23 @@ MainWindow::MainWindow(QWidget* parent)
                 viewport_->setMesh(std::move(mesh));
             });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
+    connect(viewport_, &TerrainViewport::cpuMeshNeeded, rebuilder_, &TerrainRebuilder::request);
+    connect(viewport_, &TerrainViewport::mesherChosen, this, [this](bool gpu, const QString& reason) {
+        mesherLabel_->setText(gpu ? tr("GPU mesher") : tr("CPU mesher"));
+        mesherLabel_->setToolTip(reason);
+    });
+    connect(viewport_, &TerrainViewport::gpuMeshStarted, this, [this] { busy_->setVisible(true); });
+    connect(viewport_, &TerrainViewport::gpuMeshReady, this, [this](const render::GpuMeshStats& s) {
+        busy_->setVisible(false);
+        if (!glFailure_.isEmpty()) return;
+        const QLocale locale;
+        meshLabel_->setText(
+            tr("%1 triangles  |  %2 vertices  |  %3 of %4 blocks rebuilt on the GPU in %5 ms")
+                .arg(locale.toString(qulonglong(s.triangles)), locale.toString(qulonglong(s.vertices)))
+                .arg(s.blocksRebuilt)
+                .arg(s.blocks)
+                .arg(s.lastRebuildMs, 0, 'f', 0));
+    });
     connect(viewport_, &TerrainViewport::glFailed, this, &MainWindow::showGlFailure);
     connect(viewport_, &TerrainViewport::colourProblem, this, [this](const QString& message) {
         // An empty message: the problem went away (the project's display/view works now).
@@ -179,7 +195,7 @@ bool MainWindow::openProject(const QString& path)
     if (glFailure_.isEmpty()) meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));
     for (const Diagnostic& w : r.warnings) notify(tr("Warning: %1").arg(w.toString()));
     if (fromImage) notify(tr("Opened the project stored in the image %1").arg(QFileInfo(path).fileName()));
-    rebuilder_->request(project_);
+    viewport_->requestTerrain(project_);
     textureStatus_.clear();
     textures_->request(project_.textureSets);
     return true;

@@ -1,6 +1,10 @@
 // libepoxy first: it must precede the GL headers Qt's includes bring.
 #include "TerrainRenderer.h"
 
+#include "GlDriver.h"
+#include "GpuTerrainMesher.h"
+#include "MesherChoice.h"
+
 #include "TerrainViewport.h"
 
 #include "OrbitCamera.h"
@@ -11,17 +15,25 @@
 #include <QWheelEvent>
 
 #include <algorithm>
+#include <utility>
 
 namespace strata::ui {
 namespace {
 // Degrees of orbit per pixel of drag: a 1000-pixel drag turns the view about 1.4 times, as in Blender.
 constexpr float kOrbitDegreesPerPixel = 0.5f;
+// GPU meshing per event-loop turn: llvmpipe runs dispatches on this thread, so slices stay short enough
+// for the window to keep answering; a hardware GPU queues a whole request in one slice.
+constexpr double kGpuSliceMs = 12.0;
 } // namespace
 
 TerrainViewport::TerrainViewport(QWidget* parent)
     : QOpenGLWidget(parent)
     , renderer_(std::make_unique<render::TerrainRenderer>())
+    , gpu_(std::make_unique<render::GpuTerrainMesher>())
+    , gpuTimer_(new QTimer(this))
 {
+    gpuTimer_->setInterval(0);
+    connect(gpuTimer_, &QTimer::timeout, this, &TerrainViewport::stepGpuMesher);
     // Until a project arrives, its defaults (an empty display name would be a colour error).
     const Project defaults = Project::defaults();
     frame_.camera = defaults.camera;
@@ -43,7 +55,9 @@ void TerrainViewport::releaseGl()
 {
     if (!glReady_) return;
     makeCurrent();
+    gpuTimer_->stop();
     renderer_->release();
+    gpu_->release();
     doneCurrent();
     glReady_ = false;
 }
@@ -56,12 +70,29 @@ void TerrainViewport::initializeGL()
     if (!renderer_->initialize()) {
         glError_ = QString::fromStdString(renderer_->error());
         Q_EMIT glFailed(glError_);
+        mesherDecided_ = true; // nothing to draw with; the CPU path still reports the mesh
+        if (pendingTerrain_) Q_EMIT cpuMeshNeeded(*std::exchange(pendingTerrain_, nullptr));
         return;
     }
+    const std::string rendererName = render::glRendererName();
+    render::MesherChoice choice = render::chooseMesher({}, rendererName);
+    if (render::isSoftwareRenderer(rendererName)) {
+        // Dispatches run on this thread there: two blocks per slice keep each under ~0.1 s.
+        render::GpuTerrainMesher::Limits limits;
+        limits.maxBatchBlocks = 2;
+        gpu_->setLimits(limits);
+    }
+    if (choice.kind == render::MesherKind::Gpu && !gpu_->initialize())
+        choice = render::gpuUnavailable(gpu_->error());
+    gpuMeshing_ = choice.kind == render::MesherKind::Gpu;
+    renderer_->setGpuMesher(gpuMeshing_ ? gpu_.get() : nullptr);
+    mesherDecided_ = true;
+    Q_EMIT mesherChosen(gpuMeshing_, QString::fromStdString(choice.reason));
     if (!renderer_->error().empty()) Q_EMIT colourProblem(QString::fromStdString(renderer_->error()));
     renderer_->setColourConfig(colourConfig_);
     glReady_ = true;
     meshDirty_ = mesh_ != nullptr;
+    if (pendingTerrain_) requestTerrain(*std::exchange(pendingTerrain_, nullptr));
     texturesDirty_ = true;
 }
 
@@ -108,6 +139,46 @@ void TerrainViewport::setTextures(const render::TriplanarImages& images)
     textures_ = images;
     texturesDirty_ = true;
     update();
+}
+
+void TerrainViewport::requestTerrain(const Project& project)
+{
+    if (!mesherDecided_) {
+        pendingTerrain_ = std::make_unique<Project>(project);
+        return;
+    }
+    if (!gpuMeshing_) {
+        Q_EMIT cpuMeshNeeded(project);
+        return;
+    }
+    makeCurrent();
+    const int blocks = gpu_->request(project);
+    doneCurrent();
+    if (blocks < 0) {
+        // This grid does not fit the driver: the CPU mesher from now on, and the status bar says why.
+        gpuMeshing_ = false;
+        renderer_->setGpuMesher(nullptr);
+        Q_EMIT mesherChosen(false, QString::fromStdString(render::gpuUnavailable(gpu_->error()).reason));
+        Q_EMIT cpuMeshNeeded(project);
+        return;
+    }
+    if (blocks > 0) {
+        Q_EMIT gpuMeshStarted();
+        gpuTimer_->start();
+    }
+}
+
+void TerrainViewport::stepGpuMesher()
+{
+    makeCurrent();
+    const bool swapped = gpu_->step(kGpuSliceMs);
+    const bool busy = gpu_->busy();
+    doneCurrent();
+    if (!busy) gpuTimer_->stop();
+    if (swapped) {
+        update();
+        Q_EMIT gpuMeshReady(gpu_->stats());
+    }
 }
 
 void TerrainViewport::setMesh(std::shared_ptr<const Mesh> mesh)

@@ -2,6 +2,7 @@
 // The OpenGL viewport: hands render its framebuffer and an orbit camera driven Blender-style
 // (drag: orbit, shift-drag or middle-drag: pan, wheel: zoom; the window binds F to frameAll()).
 
+#include "GpuMeshStats.h"
 #include "Mesh.h"
 #include "PreviewFrame.h"
 #include "Project.h"
@@ -9,6 +10,7 @@
 #include "TerrainTextures.h"
 
 #include <QOpenGLWidget>
+#include <QTimer>
 
 #include <glm/vec3.hpp>
 
@@ -16,6 +18,7 @@
 
 namespace strata::render {
 class ColourConfig;
+class GpuTerrainMesher;
 class TerrainRenderer; // behind a pointer: its header brings libepoxy, which must precede Qt's GL headers
 } // namespace strata::render
 
@@ -27,7 +30,12 @@ public:
     explicit TerrainViewport(QWidget* parent = nullptr);
     ~TerrainViewport() override;
 
+    // The project's terrain: made here by the GPU mesher when the viewport uses it (cpuMeshNeeded
+    // otherwise, and setMesh() with the result). Before GL is up the request waits for the choice.
+    void requestTerrain(const Project& project);
+    // A CPU mesh to draw (the CPU mesher's path).
     void setMesh(std::shared_ptr<const Mesh> mesh);
+    bool usesGpuMesher() const { return gpuMeshing_; }
     void setCamera(const CameraSettings& camera);
     const CameraSettings& camera() const { return frame_.camera; }
     void setLight(const LightSettings& light);
@@ -48,6 +56,13 @@ public:
     const QString& glError() const { return glError_; }
 
 Q_SIGNALS:
+    // Which mesher makes the terrain, and why (once GL is up).
+    void mesherChosen(bool gpu, const QString& reason);
+    // The CPU mesher must make this project's terrain.
+    void cpuMeshNeeded(const strata::Project& project);
+    // The GPU mesher started a request, and finished one (its mesh is drawn now).
+    void gpuMeshStarted();
+    void gpuMeshReady(const strata::render::GpuMeshStats& stats);
     void cameraChanged(const strata::CameraSettings& camera);
     void glFailed(const QString& message);
     // The colour config or the project's display/view could not be used (a fallback is shown); an empty
@@ -64,9 +79,15 @@ protected:
 
 private:
     void releaseGl();
+    void stepGpuMesher();
     void changeCamera(const CameraSettings& c);
 
     std::unique_ptr<render::TerrainRenderer> renderer_;
+    std::unique_ptr<render::GpuTerrainMesher> gpu_;
+    QTimer* gpuTimer_ = nullptr;
+    bool mesherDecided_ = false;
+    bool gpuMeshing_ = false;
+    std::unique_ptr<Project> pendingTerrain_; // requested before GL was up
     std::shared_ptr<const Mesh> mesh_;
     bool meshDirty_ = false;
     bool glReady_ = false;

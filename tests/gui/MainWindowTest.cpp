@@ -9,6 +9,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QImage>
+#include <QLabel>
 #include <QMenuBar>
 #include <QProcess>
 #include <QStatusBar>
@@ -48,6 +49,40 @@ private Q_SLOTS:
                          qAbs(centre.blue() - corner.blue()) >
                      60,
                  "the terrain is drawn over the background");
+    }
+
+    // $STRATA_MESHER=gpu: the viewport meshes with compute, in slices on the GUI thread, and says so.
+    void theGpuMesherMakesTheTerrainWhenChosen()
+    {
+        qputenv("STRATA_MESHER", "gpu");
+        MainWindow w;
+        w.resize(640, 480);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json")));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("on the GPU")), 30000);
+        QVERIFY(w.viewport()->usesGpuMesher());
+        auto* mesher = w.findChild<QLabel*>(QStringLiteral("mesher"));
+        QVERIFY(mesher);
+        QCOMPARE(mesher->text(), QStringLiteral("GPU mesher"));
+        QVERIFY2(mesher->toolTip().contains(QLatin1String("as requested")), qPrintable(mesher->toolTip()));
+        const QString sphere = w.meshStatus();
+        QVERIFY2(sphere.contains(QLatin1String("8 of 8 blocks")), qPrintable(sphere));
+
+        QTRY_VERIFY(w.viewport()->glError().isEmpty());
+        const QImage frame = w.viewport()->grabFramebuffer();
+        const QColor centre = frame.pixelColor(frame.width() / 2, frame.height() / 2);
+        const QColor corner = frame.pixelColor(4, 4);
+        QVERIFY2(qAbs(centre.red() - corner.red()) + qAbs(centre.green() - corner.green()) +
+                         qAbs(centre.blue() - corner.blue()) >
+                     60,
+                 "the GPU mesh is drawn over the background");
+
+        // Another project replaces it once complete.
+        QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/torus.strata.json")));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("on the GPU")), 30000);
+        QVERIFY(w.meshStatus() != sphere);
+        qunsetenv("STRATA_MESHER");
     }
 
     void orbitPanZoomAndFrame()
