@@ -1,6 +1,9 @@
 #pragma once
-// A surfaceless EGL OpenGL 4.5 core context (Mesa's EGL_PLATFORM_SURFACELESS_MESA): rendering with no X
-// server and no DISPLAY, for `strata render` and the render tests. Draw into a framebuffer object.
+// A headless EGL OpenGL 4.5 core context: rendering with no X server and no DISPLAY, for `strata render`,
+// the render tests and the benchmarks. Draw into a framebuffer object. Platforms tried in order: Mesa's
+// surfaceless platform (EGL_MESA_platform_surfaceless), then the first EGL device
+// (EGL_EXT_platform_device: NVIDIA's driver offers this one). $STRATA_EGL_PLATFORM=surfaceless|device
+// picks one.
 
 #include <string>
 
@@ -16,13 +19,19 @@ public:
     // Creates the context and makes it current on this thread; false with error() set otherwise.
     bool create();
     const std::string& error() const { return error_; }
-    // "OpenGL 4.5 (llvmpipe ...)", for messages.
+    // "OpenGL 4.5 (llvmpipe ..., EGL surfaceless)", for messages.
     std::string description() const;
+    // "surfaceless" or "device", once created.
+    const std::string& platform() const { return platform_; }
 
 private:
+    bool createOn(void* display, const std::string& platform);
+    void destroy();
+
     void* display_ = nullptr;
     void* context_ = nullptr;
     std::string error_;
+    std::string platform_;
 };
 
 } // namespace strata::render

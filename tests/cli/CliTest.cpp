@@ -146,6 +146,22 @@ TEST(Cli, RenderSaysWhichMesherMadeTheTerrain)
         << env.out.toStdString();
 }
 
+// The EGL device platform is what NVIDIA's driver offers; Mesa has it too, so it is tested here.
+TEST(Cli, RenderRunsOnEitherHeadlessEglPlatform)
+{
+    QTemporaryDir dir;
+    const QStringList args = {"render", kSphere, "-o", dir.filePath("e.png"), "--size", "16x16"};
+    for (const char* platform : {"surfaceless", "device"}) {
+        const CommandResult r =
+            strata(args, {QStringLiteral("STRATA_EGL_PLATFORM=") + QLatin1String(platform)});
+        EXPECT_EQ(r.exitCode, 0) << platform << ": " << r.err.toStdString();
+        EXPECT_TRUE(r.out.contains(QStringLiteral("EGL ") + QLatin1String(platform))) << r.out.toStdString();
+    }
+    const CommandResult bad = strata(args, {"STRATA_EGL_PLATFORM=x11"});
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_TRUE(bad.err.contains("expected surfaceless or device")) << bad.err.toStdString();
+}
+
 TEST(Cli, TheStudioWithoutADisplaySaysSoInsteadOfCrashing)
 {
     const CommandResult r = strata({kSphere});
