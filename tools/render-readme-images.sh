@@ -12,3 +12,18 @@ done
   --set view.debug=normals
 "$strata" render resources/projects/cascades.strata.json -o "$out/cascades-ao.png" --size 320x360 \
   --set view.debug=ao
+# Parallax occlusion mapping with self-shadowing on the terrain, close and grazing, against plain normal
+# mapping from the same camera.
+close=(--set camera.target=0,-0.5,0 --set camera.distance=2.2 --set camera.pitch=6 --set camera.yaw=20
+  --set light.elevation=25)
+"$strata" render resources/projects/cascades.strata.json -o "$out/parallax-occlusion.png" --size 480x300 \
+  "${close[@]}" --set material.technique=occlusionShadowed --set material.heightFactor=0.08
+"$strata" render resources/projects/cascades.strata.json -o "$out/parallax-normal.png" --size 480x300 \
+  "${close[@]}" --set material.technique=normal
+# The seed's figure 11: midpoints + face normals, midpoints + gradient normals, linear + gradient.
+fig11=(--set grid.voxelsPerBlock=10 --set material.technique=colour --set camera.distance=3.2)
+"$strata" render resources/projects/sphere.strata.json -o "$out/figure11a.png" --size 240x180 "${fig11[@]}" \
+  --set mesh.interpolation=midpoint --set mesh.normals=face
+"$strata" render resources/projects/sphere.strata.json -o "$out/figure11b.png" --size 240x180 "${fig11[@]}" \
+  --set mesh.interpolation=midpoint
+"$strata" render resources/projects/sphere.strata.json -o "$out/figure11c.png" --size 240x180 "${fig11[@]}"
