@@ -10,8 +10,12 @@ add_library(strata_core STATIC
   NoiseVolumes.cpp
   OrbitCamera.cpp
   ParamReference.cpp
+  MaterialLayout.cpp
+  MaterialPresets.cpp
+  ParallaxReference.cpp
   ParamTable.cpp
   Project.cpp
+  ShapeMesh.cpp
   ProjectReader.cpp
   ProjectWriter.cpp
   ScalarField.cpp

@@ -76,6 +76,7 @@ QString paramReferenceMarkdown()
     s += listHeading(kPillarList) + table(pillarFields(), false);
     s += listHeading(kOctaveList) + table(octaveFields(), false);
     s += listHeading(kTextureSetList) + table(textureSetFields(), false);
+    s += listHeading(kMaterialPaneList) + table(materialPaneFields(), false);
     return s;
 }
 

@@ -15,6 +15,7 @@ constexpr std::string_view kTechniqueNames[] = {"colour", "normal",    "offset",
 constexpr std::string_view kInterpolationNames[] = {"linear", "midpoint"};
 constexpr std::string_view kNormalsNames[] = {"gradient", "face"};
 constexpr std::string_view kViewModeNames[] = {"terrain", "materials"};
+constexpr std::string_view kShapeNames[] = {"plane", "cube", "sphere", "cylinder"};
 constexpr std::string_view kDebugViewNames[] = {"shaded", "normals", "ao", "triplanarWeights"};
 
 template <size_t N> int enumIndex(const std::string_view (&names)[N], const QString& name)
@@ -177,6 +178,22 @@ std::span<const ProjectParam> projectParams()
         STRATA_ENUM(P, "view.debug", view.debug, DebugView, kDebugViewNames, "shaded", kAll,
                     "debug view: shaded, normals as colour, ambient occlusion only, triplanar weights"),
 
+        // --- material preview (the panes are a list: materialPaneFields)
+        STRATA_VEC3(P, "materials.camera.target", materials.camera.target, 0, 0, 0, -1e4, 1e4, 0.01, kAll,
+                    "point the material camera orbits"),
+        STRATA_FLOAT(P, "materials.camera.yaw", materials.camera.yaw, 25, -360, 360, -180, 180, 1, kAll,
+                     "material camera: orbit angle about +y (degrees)"),
+        STRATA_FLOAT(P, "materials.camera.pitch", materials.camera.pitch, 40, -89.9, 89.9, -89, 89, 1, kAll,
+                     "material camera: elevation above the horizon (degrees)"),
+        STRATA_FLOAT(P, "materials.camera.distance", materials.camera.distance, 2.8, 0.01, 1e4, 0.3, 20, 0.05,
+                     kAll, "material camera: distance from the target"),
+        STRATA_FLOAT(P, "materials.camera.fovY", materials.camera.fovY, 40, 5, 120, 10, 100, 1, kAll,
+                     "material camera: vertical field of view (degrees)"),
+        STRATA_BOOL(P, "materials.wipe", materials.wipe, false, kAll,
+                    "A/B wipe: panes 1 and 2 over the whole view, split by a draggable line"),
+        STRATA_FLOAT(P, "materials.wipePosition", materials.wipePosition, 0.5, 0, 1, 0, 1, 0.01, kAll,
+                     "A/B wipe: where the split line is (0 left edge, 1 right edge)"),
+
         // --- light
         STRATA_FLOAT(P, "light.azimuth", light.azimuth, 110, -360, 360, -180, 180, 1, kAll,
                      "sun direction about +y (degrees)"),
@@ -237,6 +254,26 @@ std::span<const TextureSetField> textureSetFields()
         STRATA_TEXT(TextureSet, Path, "ao", ao, "", "optional ambient occlusion map (raw)"),
         STRATA_TEXT(TextureSet, String, "albedoColourSpace", albedoColourSpace, "sRGB - Texture",
                     "OCIO colour space of the albedo image"),
+    };
+    return table;
+}
+
+std::span<const MaterialPaneField> materialPaneFields()
+{
+    static const MaterialPaneField table[] = {
+        STRATA_ENUM(MaterialPane, "shape", shape, MaterialShape, kShapeNames, "plane", kAll,
+                    "plane, cube, sphere or cylinder"),
+        STRATA_TEXT(MaterialPane, String, "textureSet", textureSet, "brick", "the texture set it shows (by name)"),
+        STRATA_ENUM(MaterialPane, "technique", technique, ParallaxTechnique, kTechniqueNames, "occlusion", kAll,
+                    "colour, normal, offset, offsetLimited, steep, occlusion or occlusionShadowed"),
+        STRATA_FLOAT(MaterialPane, "heightFactor", heightFactor, 0.05, 0, 1, 0, 0.2, 0.005, kAll,
+                     "depth of the height map in texture units"),
+        STRATA_INT(MaterialPane, "minLayers", minLayers, 8, 1, 256, 1, 64, kAll,
+                   "steep parallax and occlusion: layers at normal incidence"),
+        STRATA_INT(MaterialPane, "maxLayers", maxLayers, 32, 1, 256, 1, 128, kAll,
+                   "steep parallax and occlusion: layers at grazing angles"),
+        STRATA_FLOAT(MaterialPane, "tiling", tiling, 1, 0.01, 100, 0.25, 8, 0.05, kAll,
+                     "texture repeats across the shape (per face, around, along)"),
     };
     return table;
 }

@@ -50,11 +50,13 @@ using ProjectParam = FieldDef<Project>;
 using PillarField = FieldDef<Pillar>;
 using OctaveField = FieldDef<NoiseOctave>;
 using TextureSetField = FieldDef<TextureSet>;
+using MaterialPaneField = FieldDef<MaterialPane>;
 
 std::span<const ProjectParam> projectParams();
 std::span<const PillarField> pillarFields();
 std::span<const OctaveField> octaveFields();
 std::span<const TextureSetField> textureSetFields();
+std::span<const MaterialPaneField> materialPaneFields();
 
 // The lists of the project, each with its JSON key, its element table and the most elements it may hold.
 struct ListDef {
@@ -66,6 +68,8 @@ constexpr ListDef kPillarList{"density.pillars", "cascades pillars: solid column
 constexpr ListDef kOctaveList{"density.octaves", "noise octaves: domain warp or detail added to the density",
                               16};
 constexpr ListDef kTextureSetList{"textureSets", "texture sets (images for triplanar and materials)", 64};
+
+constexpr ListDef kMaterialPaneList{"materials.panes", "material preview panes, left to right (1 to 4)", 4};
 
 const ProjectParam* findProjectParam(std::string_view key);
 

@@ -1,5 +1,6 @@
 #include "Project.h"
 
+#include "MaterialPresets.h"
 #include "ParamTable.h"
 
 namespace strata {
@@ -31,6 +32,7 @@ Project Project::defaults()
                            {0, 0.83f, 0.3f, NoiseTarget::Density}};
     for (const Row& r : octaves)
         p.density.octaves.push_back({r.volume, r.frequency, r.amplitude, r.target, {}});
+    p.materials = *applyMaterialPreset(QStringLiteral("techniques"), p.materials);
     return p;
 }
 

@@ -20,6 +20,7 @@ struct Project {
     TriplanarSettings triplanar;
     CameraSettings camera;
     ViewSettings view;
+    MaterialViewSettings materials;
     LightSettings light;
     ColourSettings colour;
 

@@ -173,7 +173,7 @@ QJsonObject unknownPart(QJsonObject root)
     root.remove(QStringLiteral("format"));
     root.remove(QStringLiteral("version"));
     for (const auto& p : projectParams()) json::remove(root, *json::splitPath(toQString(p.key)));
-    for (const ListDef* l : {&kPillarList, &kOctaveList, &kTextureSetList})
+    for (const ListDef* l : {&kPillarList, &kOctaveList, &kTextureSetList, &kMaterialPaneList})
         json::remove(root, *json::splitPath(toQString(l->key)));
     return root;
 }
@@ -244,6 +244,7 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
     r.list(root, kOctaveList, octaveFields(), p.density.octaves);
     p.textureSets.clear();
     r.list(root, kTextureSetList, textureSetFields(), p.textureSets);
+    r.list(root, kMaterialPaneList, materialPaneFields(), p.materials.panes);
     p.unknownKeys = unknownPart(root);
     collectUnknown(p.unknownKeys, QString(), result.warnings);
 
@@ -272,6 +273,13 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
                                        QStringLiteral("no texture set named \"%1\" (the project's sets: %2); "
                                                       "that projection is drawn untextured")
                                            .arg(*name, listed.join(QStringLiteral(", ")))});
+    for (size_t i = 0; i < p.materials.panes.size(); ++i)
+        if (!p.textureSets.empty() && !names.contains(p.materials.panes[i].textureSet))
+            result.warnings.push_back({QStringLiteral("materials.panes[%1].textureSet").arg(i),
+                                       QStringLiteral("no texture set named \"%1\" (the project's sets: %2); "
+                                                      "that pane is drawn untextured")
+                                           .arg(p.materials.panes[i].textureSet,
+                                                listed.join(QStringLiteral(", ")))});
     if (result.errors.empty()) result.project = std::move(p);
     return result;
 }
@@ -293,6 +301,20 @@ std::vector<Diagnostic> validateProject(const Project& p)
                           QStringLiteral("must not exceed material.maxLayers (%1 > %2)")
                               .arg(p.material.minLayers)
                               .arg(p.material.maxLayers)});
+    if (p.materials.panes.empty())
+        errors.push_back({toQString(kMaterialPaneList.key),
+                          QStringLiteral("needs at least one pane (the material view shows 1 to %1)")
+                              .arg(kMaterialPaneList.maxCount)});
+    if (p.materials.wipe && p.materials.panes.size() < 2)
+        errors.push_back({QStringLiteral("materials.wipe"),
+                          QStringLiteral("an A/B wipe needs two panes, the project has %1")
+                              .arg(p.materials.panes.size())});
+    for (size_t i = 0; i < p.materials.panes.size(); ++i)
+        if (p.materials.panes[i].minLayers > p.materials.panes[i].maxLayers)
+            errors.push_back({QStringLiteral("materials.panes[%1].minLayers").arg(i),
+                              QStringLiteral("must not exceed maxLayers (%1 > %2)")
+                                  .arg(p.materials.panes[i].minLayers)
+                                  .arg(p.materials.panes[i].maxLayers)});
     const double bytes = gridMemoryBytes(p.grid);
     if (bytes > kGridMemoryBudgetBytes) {
         const auto& g = p.grid;

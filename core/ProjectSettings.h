@@ -111,6 +111,30 @@ struct ViewSettings {
     bool operator==(const ViewSettings&) const = default;
 };
 
+// The material preview (the seed's first half): 1 to 4 panes side by side, or an A/B wipe between the
+// first two, sharing one orbit camera and the project's light. Each pane is one shape with one texture set.
+enum class MaterialShape : int { Plane = 0, Cube, Sphere, Cylinder };
+
+struct MaterialPane {
+    MaterialShape shape{};
+    QString textureSet{};
+    ParallaxTechnique technique{};
+    float heightFactor{};
+    int minLayers{};
+    int maxLayers{};
+    float tiling{}; // texture repeats across the shape's texture space
+    QJsonObject extra; // keys this version does not know, kept on save
+    bool operator==(const MaterialPane&) const = default;
+};
+
+struct MaterialViewSettings {
+    CameraSettings camera;
+    bool wipe{};         // an A/B wipe between panes 1 and 2 instead of panes side by side
+    float wipePosition{}; // the split line, 0 (left edge) .. 1 (right edge)
+    std::vector<MaterialPane> panes;
+    bool operator==(const MaterialViewSettings&) const = default;
+};
+
 struct LightSettings {
     float azimuth{};   // degrees about +y
     float elevation{}; // degrees above the horizon

@@ -84,6 +84,8 @@ QJsonObject projectToJson(const Project& p, const QString& baseDir)
               listToJson(p.density.octaves, octaveFields(), base));
     json::set(root, *json::splitPath(toQString(kTextureSetList.key)),
               listToJson(p.textureSets, textureSetFields(), base));
+    json::set(root, *json::splitPath(toQString(kMaterialPaneList.key)),
+              listToJson(p.materials.panes, materialPaneFields(), base));
     return root;
 }
 
@@ -137,6 +139,7 @@ std::optional<ParamType> elementFieldType(const ListDef& list, const QString& fi
 {
     if (&list == &kPillarList) return fieldType(pillarFields(), field);
     if (&list == &kOctaveList) return fieldType(octaveFields(), field);
+    if (&list == &kMaterialPaneList) return fieldType(materialPaneFields(), field);
     return fieldType(textureSetFields(), field);
 }
 
@@ -182,7 +185,7 @@ std::optional<QString> applyOverride(QJsonObject& root, const QString& assignmen
     std::optional<ParamType> type;
     if (const ProjectParam* p = findProjectParam(key.toStdString())) type = p->type;
     // A list element's field: "<list>[i].<field>".
-    for (const ListDef* list : {&kPillarList, &kOctaveList, &kTextureSetList}) {
+    for (const ListDef* list : {&kPillarList, &kOctaveList, &kTextureSetList, &kMaterialPaneList}) {
         if (type || !key.startsWith(toQString(list->key) + QLatin1Char('[')) || steps->size() < 2) continue;
         type = elementFieldType(*list, steps->last());
         if (!type)

@@ -5,6 +5,7 @@ add_executable(strata_core_tests
   core/AmbientOcclusionTest.cpp
   core/DensityTest.cpp
   core/MarchingCubesTest.cpp
+  core/MaterialTest.cpp
   core/MeshExportTest.cpp
   core/NoiseVolumesTest.cpp
   core/ParamTableTest.cpp

@@ -1,0 +1,34 @@
+#pragma once
+// One-click layouts of the material view, among them the seed report's figures 7 and 8.
+
+#include "ProjectSettings.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <span>
+
+#include <optional>
+
+namespace strata {
+
+struct MaterialPreset {
+    const char* name;
+    const char* description;
+};
+
+// Every preset, in menu order.
+std::span<const MaterialPreset> materialPresets();
+QStringList materialPresetNames();
+
+// The material view of preset `name` (panes, wipe, camera), built on `current` so that whatever a preset
+// does not set (the camera target, the wipe position) is kept. nullopt for an unknown name.
+std::optional<MaterialViewSettings> applyMaterialPreset(const QString& name, const MaterialViewSettings& current);
+
+// The pane a new project gets, and a user adding a pane: the parameter table's defaults.
+MaterialPane defaultMaterialPane();
+
+// A pane's settings in a few words, for its label: "occlusion + shadow, h 0.05, 8-32 layers, brick".
+QString materialPaneLabel(const MaterialPane& pane);
+
+} // namespace strata
