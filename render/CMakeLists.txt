@@ -9,6 +9,7 @@ add_library(strata_render STATIC
   TerrainRenderer.cpp
   OcioDisplayPass.cpp
   OffscreenRender.cpp
+  SceneTarget.cpp
   ShaderProgram.cpp
   TextureUpload.cpp
 )

@@ -44,14 +44,13 @@ bool TerrainRenderer::initialize()
     // A program that fails to build is replaced by the error shader (magenta stripes) and reported;
     // the renderer keeps working.
     for (auto [program, vs, fs] : {std::tuple{&terrainProgram_, "terrain.vert", "terrain.frag"},
-                                   std::tuple{&backgroundProgram_, "background.vert", "background.frag"},
-                                   std::tuple{&displayProgram_, "fullscreen.vert", "display.frag"}}) {
+                                   std::tuple{&backgroundProgram_, "background.vert", "background.frag"}}) {
         if (program->build(vs, fs)) continue;
         error_ += (error_.empty() ? "" : "\n") + program->error();
         if (!program->build(vs, "error.frag")) return false; // not even the error shader: no GL worth using
     }
+    if (!target_.initialize()) error_ += (error_.empty() ? "" : "\n") + target_.error();
     glGenVertexArrays(1, &vao_);
-    glGenVertexArrays(1, &emptyVao_);
     glGenBuffers(1, &vertexBuffer_);
     glGenBuffers(1, &indexBuffer_);
     configureTerrainVertexArray(vao_);
@@ -124,43 +123,11 @@ GLuint TerrainRenderer::textureFor(const std::shared_ptr<const TextureImage>& im
     return it == textures_.end() ? fallback : it->second.id;
 }
 
-void TerrainRenderer::ensureTargets(glm::ivec2 size)
-{
-    if (size == sceneSize_ && framebuffer_) return;
-    releaseTargets();
-    sceneSize_ = size;
-    glGenRenderbuffers(1, &msColour_);
-    glBindRenderbuffer(GL_RENDERBUFFER, msColour_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_RGBA16F, size.x, size.y);
-    glGenRenderbuffers(1, &msDepth_);
-    glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_DEPTH_COMPONENT24, size.x, size.y);
-    glGenFramebuffers(1, &msFramebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColour_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msDepth_);
-
-    glGenTextures(1, &sceneTexture_);
-    glBindTexture(GL_TEXTURE_2D, sceneTexture_);
-    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA16F, size.x, size.y);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glGenFramebuffers(1, &framebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, sceneTexture_, 0);
-}
-
 void TerrainRenderer::renderScene(const PreviewFrame& f)
 {
     const glm::ivec4 tile = f.tile.z > 0 ? f.tile : glm::ivec4(0, 0, f.width, f.height);
-    ensureTargets({tile.z, tile.w});
+    target_.begin({tile.z, tile.w});
     lastDebug_ = f.debug;
-    glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
-    glViewport(0, 0, tile.z, tile.w);
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     // The tile's part of the whole image in NDC; the projection is scaled and shifted so it fills the tile.
     const glm::vec2 lo = glm::vec2(tile.x, tile.y) / glm::vec2(f.width, f.height) * 2.0f - 1.0f;
@@ -170,7 +137,7 @@ void TerrainRenderer::renderScene(const PreviewFrame& f)
     glUseProgram(backgroundProgram_.id());
     glUniform4f(backgroundProgram_.uniform("u_ndcRect"), lo.x, lo.y, hi.x, hi.y);
     glUniform1f(backgroundProgram_.uniform("u_skyIntensity"), f.light.skyIntensity);
-    glBindVertexArray(emptyVao_);
+    glBindVertexArray(target_.emptyVertexArray());
     glDrawArrays(GL_TRIANGLES, 0, 3);
 
     if (triangleCount() > 0) {
@@ -227,80 +194,19 @@ void TerrainRenderer::renderScene(const PreviewFrame& f)
     }
     glBindVertexArray(0);
     glUseProgram(0);
-    // Resolve the samples into the texture the view transform reads.
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msFramebuffer_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_);
-    glBlitFramebuffer(0, 0, tile.z, tile.w, 0, 0, tile.z, tile.w, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-}
-
-void TerrainRenderer::setColourConfig(std::shared_ptr<const ColourConfig> config)
-{
-    colourConfig_ = std::move(config);
-    ocioPass_.release();
+    target_.resolve();
 }
 
 void TerrainRenderer::present(GLuint framebuffer, const ColourSettings& colour)
 {
-    if (colourConfig_) {
-        const std::string display = colour.display.toStdString(), view = colour.view.toStdString();
-        const std::string key = colourConfig_->source() + "|" + display + "|" + view;
-        if (ocioPass_.key() != key && colourError_.find(key) == std::string::npos) {
-            colourError_.clear();
-            if (!ocioPass_.build(*colourConfig_, display, view))
-                colourError_ = ocioPass_.error() + " [" + key + "]; showing the built-in sRGB curve instead";
-        }
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glViewport(0, 0, sceneSize_.x, sceneSize_.y);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    if (!displayProgram_.valid() || !sceneTexture_) {
-        // A visible failure, never a black image: magenta.
-        glClearColor(0.8f, 0.0f, 0.8f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        return;
-    }
-    if (ocioPass_.valid()) {
-        ocioPass_.draw(sceneTexture_, colour.exposure, lastDebug_ != DebugView::Shaded, emptyVao_);
-        return;
-    }
-    glUseProgram(displayProgram_.id());
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, sceneTexture_);
-    glUniform1i(displayProgram_.uniform("u_scene"), 0);
-    glUniform1f(displayProgram_.uniform("u_exposure"), colour.exposure);
-    glUniform1i(displayProgram_.uniform("u_raw"), lastDebug_ == DebugView::Shaded ? 0 : 1);
-    glBindVertexArray(emptyVao_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
-    glUseProgram(0);
-}
-
-void TerrainRenderer::readScene(uint16_t* rgbaHalf)
-{
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, sceneSize_.x, sceneSize_.y, GL_RGBA, GL_HALF_FLOAT, rgbaHalf);
-}
-
-void TerrainRenderer::releaseTargets()
-{
-    if (msFramebuffer_) glDeleteFramebuffers(1, &msFramebuffer_);
-    if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
-    if (msColour_) glDeleteRenderbuffers(1, &msColour_);
-    if (msDepth_) glDeleteRenderbuffers(1, &msDepth_);
-    if (sceneTexture_) glDeleteTextures(1, &sceneTexture_);
-    msFramebuffer_ = framebuffer_ = msColour_ = msDepth_ = sceneTexture_ = 0;
-    sceneSize_ = {0, 0};
+    target_.present(framebuffer, colour, lastDebug_ != DebugView::Shaded);
 }
 
 void TerrainRenderer::release()
 {
     terrainProgram_.release();
     backgroundProgram_.release();
-    displayProgram_.release();
-    ocioPass_.release();
-    releaseTargets();
+    target_.release();
     for (auto& [image, texture] : textures_) releaseTexture(texture);
     textures_.clear();
     images_ = {};
@@ -308,8 +214,7 @@ void TerrainRenderer::release()
     if (vertexBuffer_) glDeleteBuffers(1, &vertexBuffer_);
     if (indexBuffer_) glDeleteBuffers(1, &indexBuffer_);
     if (vao_) glDeleteVertexArrays(1, &vao_);
-    if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
-    vao_ = vertexBuffer_ = indexBuffer_ = emptyVao_ = 0;
+    vao_ = vertexBuffer_ = indexBuffer_ = 0;
     indexCount_ = 0;
 }
 

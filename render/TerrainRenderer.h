@@ -8,10 +8,10 @@
 
 #include "ColourConfig.h"
 #include "Mesh.h"
-#include "OcioDisplayPass.h"
 #include "PreviewFrame.h"
 #include "Project.h"
 #include "ProjectSettings.h"
+#include "SceneTarget.h"
 #include "ShaderProgram.h"
 #include "TerrainTextures.h"
 #include "TextureUpload.h"
@@ -43,39 +43,30 @@ public:
     // The OCIO config whose display/view transforms present() applies; without one (or when the
     // project's display/view is not in it) a built-in filmic sRGB curve stands in, and colourError() says
     // why.
-    void setColourConfig(std::shared_ptr<const ColourConfig> config);
+    void setColourConfig(std::shared_ptr<const ColourConfig> config) { target_.setColourConfig(std::move(config)); }
     // The view transform (exposure, then the OCIO display/view; pass-through for debug views) of the last
     // scene into `framebuffer`, at its origin, the tile's size.
     void present(GLuint framebuffer, const ColourSettings& colour);
-    const std::string& colourError() const { return colourError_; }
+    const std::string& colourError() const { return target_.colourError(); }
     // The last scene's scene-linear pixels, RGBA half floats, rows bottom-up.
-    void readScene(uint16_t* rgbaHalf);
+    void readScene(uint16_t* rgbaHalf) { target_.read(rgbaHalf); }
     // Frees every GL object; call with the same context current (QOpenGLWidget::aboutToBeDestroyed).
     void release();
 
     const std::string& error() const { return error_; }
     size_t triangleCount() const;
-    glm::ivec2 sceneSize() const { return sceneSize_; }
+    glm::ivec2 sceneSize() const { return target_.size(); }
 
     static constexpr int kRequiredMajor = 4;
     static constexpr int kRequiredMinor = 3;
-    static constexpr int kSamples = 4;
 
 private:
-    void ensureTargets(glm::ivec2 size);
-    void releaseTargets();
     GLuint textureFor(const std::shared_ptr<const TextureImage>& image, GLuint fallback);
 
     ShaderProgram terrainProgram_;
     ShaderProgram backgroundProgram_;
-    ShaderProgram displayProgram_; // the built-in fallback
-    std::shared_ptr<const ColourConfig> colourConfig_;
-    OcioDisplayPass ocioPass_;
-    std::string colourError_;
-    GLuint vao_ = 0, vertexBuffer_ = 0, indexBuffer_ = 0, emptyVao_ = 0;
-    GLuint msFramebuffer_ = 0, msColour_ = 0, msDepth_ = 0; // multisampled scene
-    GLuint framebuffer_ = 0, sceneTexture_ = 0;             // resolved scene
-    glm::ivec2 sceneSize_{0, 0};
+    SceneTarget target_;
+    GLuint vao_ = 0, vertexBuffer_ = 0, indexBuffer_ = 0;
     DebugView lastDebug_ = DebugView::Shaded;
     size_t indexCount_ = 0;
     const GpuTerrainMesher* gpuMesher_ = nullptr;

@@ -1,0 +1,54 @@
+#pragma once
+// The scene-linear HDR target every Strata renderer draws into (RGBA16F, 4x multisampled, resolved into a
+// texture), and the view transform out of it: exposure, then the OCIO display/view, or a built-in filmic
+// sRGB curve when there is no config (or it lacks the project's display/view; colourError() says why).
+
+#include "ColourConfig.h"
+#include "OcioDisplayPass.h"
+#include "ProjectSettings.h"
+#include "ShaderProgram.h"
+
+#include <glm/vec2.hpp>
+
+#include <memory>
+#include <string>
+
+namespace strata::render {
+
+class SceneTarget {
+public:
+    // With a context current; false with error() set when the display shader does not build.
+    bool initialize();
+    // Binds the multisampled target at `size` (reallocated when it changes), viewport and cleared.
+    void begin(glm::ivec2 size);
+    // Resolves the samples into the texture present() reads.
+    void resolve();
+    void setColourConfig(std::shared_ptr<const ColourConfig> config);
+    // The last scene into `framebuffer` at its origin; `raw` passes values through (debug views).
+    void present(GLuint framebuffer, const ColourSettings& colour, bool raw);
+    const std::string& colourError() const { return colourError_; }
+    // The last scene's scene-linear pixels, RGBA half floats, rows bottom-up.
+    void read(uint16_t* rgbaHalf);
+    void release();
+
+    glm::ivec2 size() const { return size_; }
+    const std::string& error() const { return error_; }
+    // A vertex array with no attributes, for full-screen passes.
+    GLuint emptyVertexArray() const { return emptyVao_; }
+
+    static constexpr int kSamples = 4;
+
+private:
+    void releaseTargets();
+
+    ShaderProgram displayProgram_; // the built-in curve
+    std::shared_ptr<const ColourConfig> colourConfig_;
+    OcioDisplayPass ocioPass_;
+    std::string colourError_, error_;
+    GLuint emptyVao_ = 0;
+    GLuint msFramebuffer_ = 0, msColour_ = 0, msDepth_ = 0;
+    GLuint framebuffer_ = 0, texture_ = 0;
+    glm::ivec2 size_{0, 0};
+};
+
+} // namespace strata::render
