@@ -5,6 +5,7 @@
 #include "GpuTerrainMesher.h"
 #include "HeadlessGlContext.h"
 #include "ImageFile.h"
+#include "MaterialPresets.h"
 #include "MeshExport.h"
 #include "MesherChoice.h"
 #include "OffscreenRender.h"
@@ -44,7 +45,8 @@ struct Options {
     int threads = 0;
     bool ambientOcclusion = true;
     QString size = QStringLiteral("1280x720");
-    QString view = QStringLiteral("terrain");
+    QString view;            // empty: the project's view.mode
+    QString materialsPreset; // a one-click material layout applied before rendering
     int bitDepth = 0;
     QString mesher; // empty: $STRATA_MESHER or auto
 };
@@ -98,6 +100,15 @@ std::optional<Options> parse(const QStringList& args, int& exitCode)
             auto v = value("--view");
             if (!v) return std::nullopt;
             o.view = *v;
+        } else if (a == QLatin1String("--materials-preset")) {
+            auto v = value("--materials-preset");
+            if (!v) return std::nullopt;
+            if (!materialPresetNames().contains(*v)) {
+                exitCode = usage(QStringLiteral("--materials-preset: expected one of %1, got '%2'")
+                                     .arg(materialPresetNames().join(QStringLiteral(", ")), *v));
+                return std::nullopt;
+            }
+            o.materialsPreset = *v;
         } else if (a == QLatin1String("--depth")) {
             auto v = value("--depth");
             if (!v) return std::nullopt;
@@ -220,6 +231,45 @@ std::optional<std::pair<int, int>> parseSize(const QString& text, QString& error
     return std::pair{w, h};
 }
 
+// Writes `image` with the project in its metadata, or says why not; 0 on success.
+int writeRendered(const Options& o, const Project& p, const render::RenderedImage& image)
+{
+    const QString imageDir = QFileInfo(o.output).absolutePath();
+    if (auto e = render::writeImage(o.output, image, {o.bitDepth}, projectToBytes(p, imageDir))) {
+        err() << "strata: " << *e << "\n";
+        return kExitInvalid;
+    }
+    return 0;
+}
+
+int renderMaterials(const Options& o, const Project& p, std::pair<int, int> size,
+                    const render::HeadlessGlContext& gl, std::shared_ptr<const render::ColourConfig> colour)
+{
+    render::TextureCache textures(colour);
+    QStringList textureWarnings;
+    const auto images = render::loadMaterialImages(p, textures, textureWarnings);
+    for (const QString& w : textureWarnings) err() << "strata: warning: " << w << "\n";
+    render::RenderedImage image;
+    std::string colourWarning;
+    const std::string renderError =
+        render::renderMaterialImage(p, images, size.first, size.second, image, 4096, colour, &colourWarning);
+    if (!renderError.empty()) {
+        err() << "strata: render: " << QString::fromStdString(renderError) << "\n";
+        return kExitInvalid;
+    }
+    if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
+    if (int e = writeRendered(o, p, image)) return e;
+    QStringList panes;
+    for (const MaterialPane& pane : p.materials.panes) panes << materialPaneLabel(pane);
+    out() << QStringLiteral("%1: %2x%3, material view%4: %5 (render on %6) -> %7\n")
+                 .arg(o.project)
+                 .arg(size.first)
+                 .arg(size.second)
+                 .arg(p.materials.wipe ? QStringLiteral(" (A/B wipe)") : QString())
+                 .arg(panes.join(QStringLiteral(" | ")), QString::fromStdString(gl.description()), o.output);
+    return 0;
+}
+
 int renderCommand(const Options& o)
 {
     if (o.output.isEmpty())
@@ -230,23 +280,28 @@ int renderCommand(const Options& o)
     QString error;
     const auto size = parseSize(o.size, error);
     if (!size) return usage(error);
-    if (o.view != QLatin1String("terrain")) {
-        if (o.view == QLatin1String("materials"))
-            return usage(QStringLiteral("--view materials: the material preview is not built yet; only "
-                                        "--view terrain renders"));
+    if (!o.view.isEmpty() && o.view != QLatin1String("terrain") && o.view != QLatin1String("materials"))
         return usage(QStringLiteral("--view: expected terrain or materials, got '%1'").arg(o.view));
-    }
     // GL first: without it there is no point in meshing.
     render::HeadlessGlContext gl;
     if (!gl.create()) {
         err() << "strata: render: " << QString::fromStdString(gl.error()) << "\n";
         return kExitInvalid;
     }
-    const std::optional<Project> p = loadForMeshing(o);
+    std::optional<Project> p = loadForMeshing(o);
     if (!p) return kExitInvalid;
+    if (!o.materialsPreset.isEmpty()) p->materials = *applyMaterialPreset(o.materialsPreset, p->materials);
     std::string colourWarning;
     const auto colour = render::ColourConfig::load(colourWarning);
     if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
+    const bool materials = o.view.isEmpty()
+                               ? (!o.materialsPreset.isEmpty() || p->view.mode == ViewMode::Materials)
+                               : o.view == QLatin1String("materials");
+    if (materials) {
+        p->view.mode = ViewMode::Materials; // so that the image reopens on what it shows
+        return renderMaterials(o, *p, *size, gl, colour);
+    }
+    p->view.mode = ViewMode::Terrain;
 
     // The mesh from the mesher the choice names (the GPU's stays on the GPU).
     render::GpuTerrainMesher gpu;
@@ -284,11 +339,7 @@ int renderCommand(const Options& o)
         return kExitInvalid;
     }
     if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
-    const QString imageDir = QFileInfo(o.output).absolutePath();
-    if (auto e = render::writeImage(o.output, image, {o.bitDepth}, projectToBytes(*p, imageDir))) {
-        err() << "strata: " << *e << "\n";
-        return kExitInvalid;
-    }
+    if (int e = writeRendered(o, *p, image)) return e;
     out() << QStringLiteral("%1: %2x%3, %4 triangles (%5, %6 ms; render on %7) -> %8\n")
                  .arg(o.project)
                  .arg(size->first)
@@ -313,9 +364,10 @@ QString helpText()
         "  strata mesh PROJECT -o FILE.obj|.ply [--set K=V ...] [--threads N] [--no-ao]\n"
         "                                       polygonise on the CPU and export positions, normals and\n"
         "                                       ambient occlusion (OBJ: vertex colour, PLY: 'ao' property)\n"
-        "  strata render PROJECT -o IMAGE.png|.jpg|.tif|.exr [--size WxH] [--view terrain] [--depth N]\n"
-        "                [--mesher auto|gpu|cpu] [--set K=V ...]\n"
-        "                                       render the project's camera headless (no display, EGL);\n"
+        "  strata render PROJECT -o IMAGE.png|.jpg|.tif|.exr [--size WxH] [--view terrain|materials]\n"
+        "                [--materials-preset NAME] [--depth N] [--mesher auto|gpu|cpu] [--set K=V ...]\n"
+        "                                       render the project's terrain or material view headless\n"
+        "                                       (no display, EGL);\n"
         "                                       PNG/JPEG/TIFF through the view transform, EXR scene-linear;\n"
         "                                       PNG and EXR carry the project (strata IMAGE reopens it)\n"
         "  strata help params                   every project parameter: type, default, range, meaning\n"
@@ -331,6 +383,11 @@ QString helpText()
         "  --mesher M        render: auto (GPU compute on hardware drivers, CPU on llvmpipe), gpu or cpu;\n"
         "                    default $STRATA_MESHER or auto\n"
         "  --size WxH        image size, 1 to 8192 per side (default 1280x720)\n"
+        "  --view V          render: terrain or materials (default: the project's view.mode)\n"
+        "  --materials-preset NAME\n"
+        "                    render: a material layout first (techniques, figure7, figure8, shapes, wipe;\n"
+        "                    the seed's figures 7 and 8), and the material view unless --view says "
+        "otherwise\n"
         "  --depth N         bits per channel: PNG/TIFF 8 or 16, EXR 16 (half) or 32 (float)\n"
         "\n"
         "Exit status: 0 success, 1 invalid input or failed write, 2 usage error.\n"

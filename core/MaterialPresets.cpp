@@ -78,7 +78,8 @@ MaterialPane defaultMaterialPane()
     return p;
 }
 
-std::optional<MaterialViewSettings> applyMaterialPreset(const QString& name, const MaterialViewSettings& current)
+std::optional<MaterialViewSettings> applyMaterialPreset(const QString& name,
+                                                        const MaterialViewSettings& current)
 {
     using T = ParallaxTechnique;
     using S = MaterialShape;

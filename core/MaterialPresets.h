@@ -23,7 +23,8 @@ QStringList materialPresetNames();
 
 // The material view of preset `name` (panes, wipe, camera), built on `current` so that whatever a preset
 // does not set (the camera target, the wipe position) is kept. nullopt for an unknown name.
-std::optional<MaterialViewSettings> applyMaterialPreset(const QString& name, const MaterialViewSettings& current);
+std::optional<MaterialViewSettings> applyMaterialPreset(const QString& name,
+                                                        const MaterialViewSettings& current);
 
 // The pane a new project gets, and a user adding a pane: the parameter table's defaults.
 MaterialPane defaultMaterialPane();

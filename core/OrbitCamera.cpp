@@ -56,4 +56,10 @@ void OrbitCamera::frame(CameraSettings& c, glm::vec3 lo, glm::vec3 hi, float asp
     c.distance = radius / std::sin(std::min(halfFov, halfFovX)) * 1.05f;
 }
 
+glm::vec3 sunDirection(const LightSettings& light)
+{
+    const float az = glm::radians(light.azimuth), el = glm::radians(light.elevation);
+    return {std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+}
+
 } // namespace strata

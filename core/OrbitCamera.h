@@ -22,4 +22,7 @@ struct OrbitCamera {
     static void frame(CameraSettings& c, glm::vec3 lo, glm::vec3 hi, float aspect);
 };
 
+// The unit vector towards the sun of a light's azimuth and elevation (every view lights with it).
+glm::vec3 sunDirection(const LightSettings& light);
+
 } // namespace strata

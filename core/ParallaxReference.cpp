@@ -57,7 +57,8 @@ ParallaxResult parallaxUv(const HeightImage& h, glm::vec2 uv, glm::vec3 view, co
     return {glm::mix(current, previous, w), glm::mix(currentLayer, currentLayer - layerDepth, w)};
 }
 
-float parallaxShadow(const HeightImage& h, glm::vec2 uv, glm::vec3 light, float depth, const ParallaxInputs& in)
+float parallaxShadow(const HeightImage& h, glm::vec2 uv, glm::vec3 light, float depth,
+                     const ParallaxInputs& in)
 {
     if (light.z <= 0.0f) return 0.0f;
     if (depth <= 0.0f || in.heightFactor <= 0.0f) return 1.0f;

@@ -185,7 +185,7 @@ std::span<const ProjectParam> projectParams()
                      "material camera: orbit angle about +y (degrees)"),
         STRATA_FLOAT(P, "materials.camera.pitch", materials.camera.pitch, 40, -89.9, 89.9, -89, 89, 1, kAll,
                      "material camera: elevation above the horizon (degrees)"),
-        STRATA_FLOAT(P, "materials.camera.distance", materials.camera.distance, 2.8, 0.01, 1e4, 0.3, 20, 0.05,
+        STRATA_FLOAT(P, "materials.camera.distance", materials.camera.distance, 3.8, 0.01, 1e4, 0.3, 20, 0.05,
                      kAll, "material camera: distance from the target"),
         STRATA_FLOAT(P, "materials.camera.fovY", materials.camera.fovY, 40, 5, 120, 10, 100, 1, kAll,
                      "material camera: vertical field of view (degrees)"),

@@ -275,11 +275,11 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
                                            .arg(*name, listed.join(QStringLiteral(", ")))});
     for (size_t i = 0; i < p.materials.panes.size(); ++i)
         if (!p.textureSets.empty() && !names.contains(p.materials.panes[i].textureSet))
-            result.warnings.push_back({QStringLiteral("materials.panes[%1].textureSet").arg(i),
-                                       QStringLiteral("no texture set named \"%1\" (the project's sets: %2); "
-                                                      "that pane is drawn untextured")
-                                           .arg(p.materials.panes[i].textureSet,
-                                                listed.join(QStringLiteral(", ")))});
+            result.warnings.push_back(
+                {QStringLiteral("materials.panes[%1].textureSet").arg(i),
+                 QStringLiteral("no texture set named \"%1\" (the project's sets: %2); "
+                                "that pane is drawn untextured")
+                     .arg(p.materials.panes[i].textureSet, listed.join(QStringLiteral(", ")))});
     if (result.errors.empty()) result.project = std::move(p);
     return result;
 }

@@ -40,7 +40,8 @@ template <class Surface> void addPatch(ShapeMesh& m, int nu, int nv, glm::vec2 u
         }
     for (int j = 0; j < nv; ++j)
         for (int i = 0; i < nu; ++i) {
-            const uint32_t a = base + uint32_t(j * (nu + 1) + i), b = a + 1, c = a + uint32_t(nu + 1), d = c + 1;
+            const uint32_t a = base + uint32_t(j * (nu + 1) + i), b = a + 1, c = a + uint32_t(nu + 1),
+                           d = c + 1;
             // At a pole one edge of the quad collapses; its degenerate triangle is left out.
             auto same = [&](uint32_t x, uint32_t y) {
                 return glm::length(m.vertices[x].position - m.vertices[y].position) < 1e-6f;

@@ -5,6 +5,8 @@ add_library(strata_render STATIC
   GpuDensity.cpp
   GpuTerrainMesher.cpp
   HeadlessGlContext.cpp
+  LabelText.cpp
+  MaterialRenderer.cpp
   MesherChoice.cpp
   TerrainRenderer.cpp
   OcioDisplayPass.cpp

@@ -36,36 +36,17 @@ void place(const std::vector<uint16_t>& tile, int tw, int th, int tx, int ty, in
     }
 }
 
-} // namespace
-
-std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
-                        int maxTile, std::shared_ptr<const ColourConfig> colour, std::string* warning)
+// Checks the size, then draws the image tile by tile through `renderer` (TerrainRenderer or
+// MaterialRenderer: renderScene(frame with tile), readScene, present), `frameOf(tile)` giving each frame.
+template <class Renderer, class FrameOf>
+std::string renderTiles(Renderer& renderer, FrameOf frameOf, const ColourSettings& colour, int width,
+                        int height, int maxTile, RenderedImage& out)
 {
-    TerrainSource source;
-    source.mesh = &mesh;
-    return renderImage(project, source, width, height, out, maxTile, std::move(colour), warning);
-}
-
-std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
-                        RenderedImage& out, int maxTile, std::shared_ptr<const ColourConfig> colour,
-                        std::string* warning)
-{
-    if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
-        return "image size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. " +
-               std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide);
     GLint maxRenderbuffer = 0, maxViewport[2] = {0, 0};
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
     const int tileSide =
         std::max(16, std::min({maxTile, int(maxRenderbuffer), int(maxViewport[0]), int(maxViewport[1])}));
-
-    TerrainRenderer renderer;
-    if (!renderer.initialize()) return renderer.error();
-    if (!renderer.error().empty()) return renderer.error(); // an image of the error shader is no render
-    if (source.mesh) renderer.upload(*source.mesh);
-    renderer.setGpuMesher(source.gpu);
-    renderer.setTextures(source.textures);
-    renderer.setColourConfig(std::move(colour));
     out.width = width;
     out.height = height;
     out.sceneLinear.assign(size_t(width) * size_t(height) * 4, 0);
@@ -74,27 +55,89 @@ std::string renderImage(const Project& project, const TerrainSource& source, int
     for (int ty = 0; ty < height; ty += tileSide) {
         for (int tx = 0; tx < width; tx += tileSide) {
             const int tw = std::min(tileSide, width - tx), th = std::min(tileSide, height - ty);
-            PreviewFrame f = terrainFrame(project, width, height);
-            f.tile = {tx, ty, tw, th};
-            renderer.renderScene(f);
+            renderer.renderScene(frameOf(glm::ivec4(tx, ty, tw, th)));
             tilePixels.resize(size_t(tw) * size_t(th) * 4);
             renderer.readScene(tilePixels.data());
             place(tilePixels, tw, th, tx, ty, width, height, out.sceneLinear);
 
             DisplayTarget target(tw, th);
-            renderer.present(target.framebuffer, project.colour);
+            renderer.present(target.framebuffer, colour);
             glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
             glPixelStorei(GL_PACK_ALIGNMENT, 1);
             glReadPixels(0, 0, tw, th, GL_RGBA, GL_UNSIGNED_SHORT, tilePixels.data());
             place(tilePixels, tw, th, tx, ty, width, height, out.display);
         }
     }
-    if (warning) *warning = renderer.colourError();
-    renderer.release();
     if (const GLenum e = glGetError(); e != GL_NO_ERROR)
         return "OpenGL error " + std::to_string(e) + " while rendering " + std::to_string(width) + "x" +
                std::to_string(height);
     return {};
+}
+
+std::string checkSize(int width, int height)
+{
+    if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
+        return "image size " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1x1 .. " +
+               std::to_string(kMaxImageSide) + "x" + std::to_string(kMaxImageSide);
+    return {};
+}
+
+} // namespace
+
+std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
+                        RenderedImage& out, int maxTile, std::shared_ptr<const ColourConfig> colour,
+                        std::string* warning)
+{
+    if (std::string e = checkSize(width, height); !e.empty()) return e;
+    TerrainRenderer renderer;
+    if (!renderer.initialize()) return renderer.error();
+    if (!renderer.error().empty()) return renderer.error(); // an image of the error shader is no render
+    if (source.mesh) renderer.upload(*source.mesh);
+    renderer.setGpuMesher(source.gpu);
+    renderer.setTextures(source.textures);
+    renderer.setColourConfig(std::move(colour));
+    const std::string error = renderTiles(
+        renderer,
+        [&](glm::ivec4 tile) {
+            PreviewFrame f = terrainFrame(project, width, height);
+            f.tile = tile;
+            return f;
+        },
+        project.colour, width, height, maxTile, out);
+    if (warning) *warning = renderer.colourError();
+    renderer.release();
+    return error;
+}
+
+std::string renderMaterialImage(const Project& project, const std::vector<ProjectionImages>& paneImages,
+                                int width, int height, RenderedImage& out, int maxTile,
+                                std::shared_ptr<const ColourConfig> colour, std::string* warning)
+{
+    if (std::string e = checkSize(width, height); !e.empty()) return e;
+    MaterialRenderer renderer;
+    if (!renderer.initialize()) return renderer.error();
+    if (!renderer.error().empty()) return renderer.error();
+    renderer.setPaneImages(paneImages);
+    renderer.setColourConfig(std::move(colour));
+    const std::string error = renderTiles(
+        renderer,
+        [&](glm::ivec4 tile) {
+            MaterialFrame f = materialFrame(project, width, height);
+            f.tile = tile;
+            return f;
+        },
+        project.colour, width, height, maxTile, out);
+    if (warning) *warning = renderer.colourError();
+    renderer.release();
+    return error;
+}
+
+std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
+                        int maxTile, std::shared_ptr<const ColourConfig> colour, std::string* warning)
+{
+    TerrainSource source;
+    source.mesh = &mesh;
+    return renderImage(project, source, width, height, out, maxTile, std::move(colour), warning);
 }
 
 } // namespace strata::render

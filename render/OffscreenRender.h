@@ -1,13 +1,16 @@
 #pragma once
-// Renders a terrain mesh at any size into memory, with the GL context current on this thread (headless
-// EGL for `strata render`). Images larger than the driver's limits are drawn in tiles that join exactly.
+// Renders a terrain mesh or the material view at any size into memory, with the GL context current on this
+// thread (headless EGL for `strata render`). Images larger than the driver's limits are drawn in tiles that
+// join exactly.
 
+#include "MaterialRenderer.h"
 #include "Mesh.h"
 #include "Project.h"
 #include "RenderedImage.h"
 #include "TerrainRenderer.h"
 
 #include <string>
+#include <vector>
 
 namespace strata::render {
 
@@ -23,6 +26,11 @@ struct TerrainSource {
 std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
                         RenderedImage& out, int maxTile = 4096,
                         std::shared_ptr<const ColourConfig> colour = nullptr, std::string* warning = nullptr);
+// The material view (materials.panes, their camera and the wipe) with each pane's images.
+std::string renderMaterialImage(const Project& project, const std::vector<ProjectionImages>& paneImages,
+                                int width, int height, RenderedImage& out, int maxTile = 4096,
+                                std::shared_ptr<const ColourConfig> colour = nullptr,
+                                std::string* warning = nullptr);
 // The same for a CPU mesh without textures.
 std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
                         int maxTile = 4096, std::shared_ptr<const ColourConfig> colour = nullptr,

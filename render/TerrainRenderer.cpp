@@ -54,16 +54,9 @@ bool TerrainRenderer::initialize()
     glGenBuffers(1, &vertexBuffer_);
     glGenBuffers(1, &indexBuffer_);
     configureTerrainVertexArray(vao_);
-    auto solid = [](int channels, std::initializer_list<float> value) {
-        TextureImage image;
-        image.width = image.height = 1;
-        image.channels = channels;
-        image.pixels = value;
-        return uploadTexture(image);
-    };
-    grey_ = solid(3, {0.3f, 0.3f, 0.3f});
-    flatNormal_ = solid(3, {0.5f, 0.5f, 1.0f});
-    flatHeight_ = solid(1, {1.0f});
+    grey_ = uploadSolidTexture(3, {0.3f, 0.3f, 0.3f});
+    flatNormal_ = uploadSolidTexture(3, {0.5f, 0.5f, 1.0f});
+    flatHeight_ = uploadSolidTexture(1, {1.0f});
     return true;
 }
 
@@ -98,29 +91,8 @@ size_t TerrainRenderer::triangleCount() const
 
 void TerrainRenderer::setTextures(const TriplanarImages& images)
 {
-    // Upload what is new, free what is no longer used.
-    std::map<const TextureImage*, GpuTexture> kept;
-    for (const ProjectionImages& p : images)
-        for (const auto& image : {p.albedo, p.normal, p.height}) {
-            if (!image || kept.count(image.get())) continue;
-            auto it = textures_.find(image.get());
-            if (it != textures_.end()) {
-                kept[image.get()] = it->second;
-                textures_.erase(it);
-            } else {
-                kept[image.get()] = uploadTexture(*image);
-            }
-        }
-    for (auto& [image, texture] : textures_) releaseTexture(texture);
-    textures_ = std::move(kept);
+    textures_.keepOnly(imagesOf({images.begin(), images.end()}));
     images_ = images;
-}
-
-GLuint TerrainRenderer::textureFor(const std::shared_ptr<const TextureImage>& image, GLuint fallback)
-{
-    if (!image) return fallback;
-    auto it = textures_.find(image.get());
-    return it == textures_.end() ? fallback : it->second.id;
 }
 
 void TerrainRenderer::renderScene(const PreviewFrame& f)
@@ -154,8 +126,7 @@ void TerrainRenderer::renderScene(const PreviewFrame& f)
         toTile[3][1] = offset.y;
         const glm::mat4 vp = toTile * OrbitCamera::projection(f.camera, aspect, far * 1e-4f, far) *
                              OrbitCamera::view(f.camera);
-        const float az = glm::radians(f.light.azimuth), el = glm::radians(f.light.elevation);
-        const glm::vec3 sun(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+        const glm::vec3 sun = sunDirection(f.light);
         const glm::vec3 eye = OrbitCamera::eye(f.camera);
         const ShaderProgram& p = terrainProgram_;
         glUseProgram(p.id());
@@ -176,9 +147,9 @@ void TerrainRenderer::renderScene(const PreviewFrame& f)
         glUniform1i(p.uniform("u_maxLayers"), std::max(f.material.maxLayers, f.material.minLayers));
         for (int projection = 0; projection < 4; ++projection) {
             const ProjectionImages& images = images_[size_t(projection)];
-            const GLuint units[3] = {textureFor(images.albedo, grey_.id),
-                                     textureFor(images.normal, flatNormal_.id),
-                                     textureFor(images.height, flatHeight_.id)};
+            const GLuint units[3] = {textures_.idFor(images.albedo, grey_.id),
+                                     textures_.idFor(images.normal, flatNormal_.id),
+                                     textures_.idFor(images.height, flatHeight_.id)};
             for (int map = 0; map < 3; ++map) {
                 glActiveTexture(GL_TEXTURE0 + GLenum(projection * 3 + map));
                 glBindTexture(GL_TEXTURE_2D, units[map]);
@@ -207,8 +178,7 @@ void TerrainRenderer::release()
     terrainProgram_.release();
     backgroundProgram_.release();
     target_.release();
-    for (auto& [image, texture] : textures_) releaseTexture(texture);
-    textures_.clear();
+    textures_.release();
     images_ = {};
     for (GpuTexture* t : {&grey_, &flatNormal_, &flatHeight_}) releaseTexture(*t);
     if (vertexBuffer_) glDeleteBuffers(1, &vertexBuffer_);

@@ -7,6 +7,7 @@
 //   present()      the view transform from that target into the framebuffer the caller gives.
 
 #include "ColourConfig.h"
+#include "GpuTextureCache.h"
 #include "Mesh.h"
 #include "PreviewFrame.h"
 #include "Project.h"
@@ -43,7 +44,10 @@ public:
     // The OCIO config whose display/view transforms present() applies; without one (or when the
     // project's display/view is not in it) a built-in filmic sRGB curve stands in, and colourError() says
     // why.
-    void setColourConfig(std::shared_ptr<const ColourConfig> config) { target_.setColourConfig(std::move(config)); }
+    void setColourConfig(std::shared_ptr<const ColourConfig> config)
+    {
+        target_.setColourConfig(std::move(config));
+    }
     // The view transform (exposure, then the OCIO display/view; pass-through for debug views) of the last
     // scene into `framebuffer`, at its origin, the tile's size.
     void present(GLuint framebuffer, const ColourSettings& colour);
@@ -61,8 +65,6 @@ public:
     static constexpr int kRequiredMinor = 3;
 
 private:
-    GLuint textureFor(const std::shared_ptr<const TextureImage>& image, GLuint fallback);
-
     ShaderProgram terrainProgram_;
     ShaderProgram backgroundProgram_;
     SceneTarget target_;
@@ -71,8 +73,8 @@ private:
     size_t indexCount_ = 0;
     const GpuTerrainMesher* gpuMesher_ = nullptr;
     TriplanarImages images_;
-    std::map<const TextureImage*, GpuTexture> textures_; // of images_
-    GpuTexture grey_, flatNormal_, flatHeight_;          // stand-ins for a projection with no set
+    GpuTextureCache textures_;                  // of images_
+    GpuTexture grey_, flatNormal_, flatHeight_; // stand-ins for a projection with no set
     std::string error_;
 };
 

@@ -59,4 +59,13 @@ void releaseTexture(GpuTexture& texture)
     texture = {};
 }
 
+GpuTexture uploadSolidTexture(int channels, std::initializer_list<float> value)
+{
+    TextureImage image;
+    image.width = image.height = 1;
+    image.channels = channels;
+    image.pixels = value;
+    return uploadTexture(image);
+}
+
 } // namespace strata::render

@@ -7,6 +7,8 @@
 
 #include <epoxy/gl.h>
 
+#include <initializer_list>
+
 namespace strata::render {
 
 struct GpuTexture {
@@ -20,5 +22,7 @@ struct GpuTexture {
 // sample (DESIGN.md), and set to 8x elsewhere when the driver offers it.
 GpuTexture uploadTexture(const TextureImage& image);
 void releaseTexture(GpuTexture& texture);
+// A 1 x 1 texture of one value: the stand-in for a map a texture set does not have.
+GpuTexture uploadSolidTexture(int channels, std::initializer_list<float> value);
 
 } // namespace strata::render

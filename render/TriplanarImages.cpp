@@ -10,27 +10,43 @@ std::array<TextureSlot, 5> textureSlots(const TextureSet& set)
             TextureSlot{&set.ao, raw, 1}};
 }
 
+ProjectionImages loadSetImages(const Project& project, const QString& setName, TextureCache& cache,
+                               QStringList& warnings)
+{
+    ProjectionImages images;
+    const TextureSet* set = nullptr;
+    for (const TextureSet& s : project.textureSets)
+        if (s.name == setName) set = &s;
+    if (!set) return images; // the project reader warns about the name, by its key
+    const auto maps = textureSlots(*set);
+    auto get = [&](const TextureSlot& slot) {
+        if (slot.path->isEmpty()) return std::shared_ptr<const TextureImage>();
+        QString warning;
+        auto image = cache.get(*slot.path, slot.colourSpace, slot.channels, warning);
+        if (!warning.isEmpty()) warnings << warning;
+        return image;
+    };
+    images.albedo = get(maps[0]);
+    images.normal = get(maps[1]);
+    images.height = get(maps[2]);
+    return images;
+}
+
 TriplanarImages loadTriplanarImages(const Project& project, TextureCache& cache, QStringList& warnings)
 {
     TriplanarImages images;
     const auto slots = triplanarSlots(project.triplanar);
-    for (size_t i = 0; i < slots.size(); ++i) {
-        const TextureSet* set = nullptr;
-        for (const TextureSet& s : project.textureSets)
-            if (s.name == *slots[i].setName) set = &s;
-        if (!set) continue; // the project reader warns about the name, by its key
-        const auto maps = textureSlots(*set);
-        auto get = [&](const TextureSlot& slot) {
-            if (slot.path->isEmpty()) return std::shared_ptr<const TextureImage>();
-            QString warning;
-            auto image = cache.get(*slot.path, slot.colourSpace, slot.channels, warning);
-            if (!warning.isEmpty()) warnings << warning;
-            return image;
-        };
-        images[i].albedo = get(maps[0]);
-        images[i].normal = get(maps[1]);
-        images[i].height = get(maps[2]);
-    }
+    for (size_t i = 0; i < slots.size(); ++i)
+        images[i] = loadSetImages(project, *slots[i].setName, cache, warnings);
+    return images;
+}
+
+std::vector<ProjectionImages> loadMaterialImages(const Project& project, TextureCache& cache,
+                                                 QStringList& warnings)
+{
+    std::vector<ProjectionImages> images;
+    for (const MaterialPane& pane : project.materials.panes)
+        images.push_back(loadSetImages(project, pane.textureSet, cache, warnings));
     return images;
 }
 

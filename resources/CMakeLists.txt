@@ -9,6 +9,7 @@ qt_add_resources(strata_resources "projects"
     projects/torus.strata.json
     projects/terrain.strata.json
     ocio/config.ocio
+    fonts/label-font.pgm
     textures/brick_albedo.png textures/brick_height.png textures/brick_normal.png
     textures/moss_albedo.png textures/moss_height.png textures/moss_normal.png
     textures/rock_albedo.png textures/rock_height.png textures/rock_normal.png

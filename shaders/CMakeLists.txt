@@ -16,7 +16,13 @@ qt_add_resources(strata_shaders "shaders"
     display_ocio.frag
     error.frag
     fullscreen.vert
+    label.frag
+    label.vert
+    material.frag
+    material.vert
+    material_background.frag
     parallax.glsl
+    parallax_probe.frag
     terrain.frag
     terrain.vert
     terrain_sky.glsl

@@ -39,6 +39,11 @@ target_link_libraries(strata_offscreen_tests PRIVATE strata_image PkgConfig::OII
 target_compile_definitions(strata_offscreen_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(strata_offscreen_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")
 
+# shaders/parallax.glsl against core's CPU reference, headless.
+add_executable(strata_parallax_tests render/ParallaxParityTest.cpp)
+target_link_libraries(strata_parallax_tests PRIVATE strata_render GTest::gtest GTest::gtest_main)
+gtest_discover_tests(strata_parallax_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")
+
 # Texture files: formats, precision, colour conversion, bad input.
 add_executable(strata_texture_tests render/TextureImageTest.cpp)
 target_link_libraries(strata_texture_tests PRIVATE strata_image PkgConfig::OIIO GTest::gtest GTest::gtest_main)
@@ -60,7 +65,7 @@ gtest_discover_tests(strata_golden_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRON
 
 # The strata binary run as a user runs it (no DISPLAY).
 add_executable(strata_cli_tests cli/CliTest.cpp)
-target_link_libraries(strata_cli_tests PRIVATE Qt6::Core GTest::gtest GTest::gtest_main)
+target_link_libraries(strata_cli_tests PRIVATE strata_image Qt6::Core GTest::gtest GTest::gtest_main)
 target_compile_definitions(strata_cli_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   STRATA_BINARY="$<TARGET_FILE:strata>")
 add_dependencies(strata_cli_tests strata)

@@ -1,5 +1,7 @@
 // The strata binary's headless subcommands, run as a user runs them: with no DISPLAY.
 
+#include "ImageFile.h"
+
 #include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -106,6 +108,44 @@ TEST(Cli, RenderWritesImagesHeadless)
         0);
 }
 
+TEST(Cli, RenderDrawsTheMaterialViewAndItsPresets)
+{
+    QTemporaryDir dir;
+    const QString png = dir.filePath("materials.png");
+    const CommandResult r =
+        strata({"render", kSphere, "-o", png, "--size", "320x180", "--view", "materials"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(
+        r.out.contains("320x180, material view: normal mapping, brick | parallax offset, h 0.05, brick"))
+        << r.out.toStdString();
+    // The image carries the project with the view it shows, so opening it opens the material view.
+    QString error;
+    const auto embedded = strata::render::readProjectFromImage(png, error);
+    ASSERT_TRUE(embedded) << error.toStdString();
+    EXPECT_TRUE(embedded->contains("\"mode\": \"materials\"")) << embedded->toStdString();
+
+    const CommandResult fig7 =
+        strata({"render", kSphere, "-o", png, "--size", "320x180", "--materials-preset", "figure7"});
+    ASSERT_EQ(fig7.exitCode, 0) << fig7.err.toStdString();
+    EXPECT_TRUE(fig7.out.contains("material view: normal mapping, brick | parallax offset, h 0.06, brick"))
+        << fig7.out.toStdString();
+    const CommandResult wipe =
+        strata({"render", kSphere, "-o", png, "--size", "320x180", "--materials-preset", "wipe"});
+    EXPECT_TRUE(wipe.out.contains("material view (A/B wipe)")) << wipe.out.toStdString();
+    // The project's own view.mode decides when --view is not given.
+    const CommandResult byProject =
+        strata({"render", kSphere, "-o", png, "--size", "64x36", "--set", "view.mode=materials"});
+    EXPECT_TRUE(byProject.out.contains("material view")) << byProject.out.toStdString();
+    const CommandResult terrain = strata({"render", kSphere, "-o", png, "--size", "64x36", "--set",
+                                          "view.mode=materials", "--view", "terrain"});
+    EXPECT_TRUE(terrain.out.contains("triangles")) << terrain.out.toStdString();
+    // A pane naming a set the project lacks renders untextured, with the warning naming the pane.
+    const CommandResult missing = strata({"render", kSphere, "-o", png, "--size", "64x36", "--view",
+                                          "materials", "--set", "materials.panes[0].textureSet=marble"});
+    EXPECT_EQ(missing.exitCode, 0);
+    EXPECT_TRUE(missing.err.contains("materials.panes[0].textureSet")) << missing.err.toStdString();
+}
+
 TEST(Cli, RenderRefusesBadRequests)
 {
     QTemporaryDir dir;
@@ -118,7 +158,20 @@ TEST(Cli, RenderRefusesBadRequests)
         strata({"render", kSphere, "-o", png, "--size", "big"}).err.contains("expected WIDTHxHEIGHT"));
     EXPECT_TRUE(
         strata({"render", kSphere, "-o", dir.filePath("x.bmp")}).err.contains("unknown image format"));
-    EXPECT_TRUE(strata({"render", kSphere, "-o", png, "--view", "materials"}).err.contains("not built yet"));
+    const CommandResult view = strata({"render", kSphere, "-o", png, "--view", "panes"});
+    EXPECT_EQ(view.exitCode, 2);
+    EXPECT_TRUE(view.err.contains("--view: expected terrain or materials, got 'panes'"))
+        << view.err.toStdString();
+    const CommandResult preset = strata({"render", kSphere, "-o", png, "--materials-preset", "figure9"});
+    EXPECT_EQ(preset.exitCode, 2);
+    EXPECT_TRUE(
+        preset.err.contains("expected one of techniques, figure7, figure8, shapes, wipe, got 'figure9'"))
+        << preset.err.toStdString();
+    const CommandResult layers = strata(
+        {"render", kSphere, "-o", png, "--view", "materials", "--set", "materials.panes[0].minLayers=99"});
+    EXPECT_EQ(layers.exitCode, 1);
+    EXPECT_TRUE(layers.err.contains("materials.panes[0].minLayers: must not exceed maxLayers (99 > 32)"))
+        << layers.err.toStdString();
     const CommandResult depth =
         strata({"render", kSphere, "-o", dir.filePath("x.jpg"), "--size", "8x8", "--depth", "16"});
     EXPECT_EQ(depth.exitCode, 1);

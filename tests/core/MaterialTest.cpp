@@ -50,7 +50,8 @@ TEST(ShapeMesh, EveryShapeHasAnOrthonormalTangentFrameThatFollowsItsUvs)
             EXPECT_GT(glm::dot(glm::normalize(dPdu), t), 0.9f) << "triangle " << i / 3;
             EXPECT_GT(glm::dot(glm::normalize(dPdv), bit), 0.9f) << "triangle " << i / 3;
             // Counter-clockwise seen from outside: the face normal agrees with the vertex normal.
-            EXPECT_GT(glm::dot(glm::cross(e1, e2), a.normal + b.normal + c.normal), 0.0f) << "triangle " << i / 3;
+            EXPECT_GT(glm::dot(glm::cross(e1, e2), a.normal + b.normal + c.normal), 0.0f)
+                << "triangle " << i / 3;
             ++checked;
         }
         EXPECT_GT(checked, int(m.indices.size() / 3) * 9 / 10);
@@ -59,7 +60,8 @@ TEST(ShapeMesh, EveryShapeHasAnOrthonormalTangentFrameThatFollowsItsUvs)
 
 TEST(ShapeMesh, TilingScalesTheTextureAndClosedShapesRepeatWholeTimesAround)
 {
-    const ShapeMesh once = makeShape(MaterialShape::Plane, 1.0f), twice = makeShape(MaterialShape::Plane, 2.0f);
+    const ShapeMesh once = makeShape(MaterialShape::Plane, 1.0f),
+                    twice = makeShape(MaterialShape::Plane, 2.0f);
     EXPECT_EQ(once.uvMax, glm::vec2(1.0f));
     EXPECT_EQ(twice.uvMax, glm::vec2(2.0f));
     for (MaterialShape shape : {MaterialShape::Sphere, MaterialShape::Cylinder}) {
@@ -118,7 +120,8 @@ TEST(ParallaxReference, OffsetMappingShiftsAwayFromTheEyeByDepthTimesHeightOverV
     h.width = h.height = 1;
     h.texels = {0.25f}; // depth 0.75 everywhere
     const glm::vec3 view = glm::normalize(glm::vec3(0.6f, 0.0f, 0.8f));
-    const ParallaxResult plain = parallaxUv(h, {0.5f, 0.5f}, view, {ParallaxTechnique::ParallaxOffset, 0.1f, 8, 32});
+    const ParallaxResult plain =
+        parallaxUv(h, {0.5f, 0.5f}, view, {ParallaxTechnique::ParallaxOffset, 0.1f, 8, 32});
     EXPECT_NEAR(plain.uv.x, 0.5f - view.x / view.z * 0.75f * 0.1f, 1e-6f);
     EXPECT_NEAR(plain.uv.y, 0.5f, 1e-6f);
     const ParallaxResult limited =
@@ -137,7 +140,8 @@ TEST(ParallaxReference, OcclusionFindsTheTrueIntersectionWithAPlaneOfRelief)
     const float depth = 0.63f, factor = 0.08f;
     const glm::vec3 view = glm::normalize(glm::vec3(-0.3f, 0.5f, 0.5f));
     const glm::vec2 exact = glm::vec2(0.5f) - glm::vec2(view.x, view.y) / view.z * depth * factor;
-    const ParallaxResult pom = parallaxUv(h, {0.5f, 0.5f}, view, {ParallaxTechnique::Occlusion, factor, 8, 32});
+    const ParallaxResult pom =
+        parallaxUv(h, {0.5f, 0.5f}, view, {ParallaxTechnique::Occlusion, factor, 8, 32});
     EXPECT_NEAR(pom.uv.x, exact.x, 1e-5f);
     EXPECT_NEAR(pom.uv.y, exact.y, 1e-5f);
     EXPECT_NEAR(pom.depth, depth, 1e-5f);
@@ -164,7 +168,7 @@ TEST(ParallaxReference, SelfShadowDarkensOnlyWhatReliefHidesFromTheLight)
     for (int i = 0; i < 100; ++i) h.texels.push_back(i >= 60 && i < 70 ? 1.0f : 0.0f);
     const ParallaxInputs in{ParallaxTechnique::OcclusionShadowed, 0.1f, 16, 64};
     const glm::vec3 towardsWall = glm::normalize(glm::vec3(1.0f, 0.0f, 1.0f));
-    EXPECT_LT(parallaxShadow(h, {0.55f, 0.5f}, towardsWall, 1.0f, in), 0.5f);   // the wall in the way
+    EXPECT_LT(parallaxShadow(h, {0.55f, 0.5f}, towardsWall, 1.0f, in), 0.5f);       // the wall in the way
     EXPECT_FLOAT_EQ(parallaxShadow(h, {0.25f, 0.5f}, towardsWall, 1.0f, in), 1.0f); // open floor
     EXPECT_FLOAT_EQ(parallaxShadow(h, {0.55f, 0.5f}, -towardsWall * glm::vec3(1, 1, -1), 1.0f, in), 1.0f);
     EXPECT_FLOAT_EQ(parallaxShadow(h, {0.55f, 0.5f}, {0.0f, 0.0f, -1.0f}, 1.0f, in), 0.0f); // sun below
@@ -275,27 +279,32 @@ TEST(MaterialProjectFile, BadPanesAreReportedByJsonPath)
                     .contains("materials.panes[0].shape: expected one of plane, cube, sphere, cylinder"));
     EXPECT_TRUE(errorsOf(loadWithMaterials(paneWith("technique", "relief")))
                     .contains("materials.panes[0].technique: expected one of colour, normal"));
-    EXPECT_TRUE(errorsOf(loadWithMaterials(paneWith("heightFactor", 3))).contains("materials.panes[0].heightFactor"));
+    EXPECT_TRUE(
+        errorsOf(loadWithMaterials(paneWith("heightFactor", 3))).contains("materials.panes[0].heightFactor"));
     EXPECT_TRUE(errorsOf(loadWithMaterials(paneWith("minLayers", 100)))
                     .contains("materials.panes[0].minLayers: must not exceed maxLayers (100 > 32)"));
-    EXPECT_TRUE(errorsOf(loadWithMaterials({{"panes", QJsonArray{}}})).contains("materials.panes: needs at least one pane"));
+    EXPECT_TRUE(errorsOf(loadWithMaterials({{"panes", QJsonArray{}}}))
+                    .contains("materials.panes: needs at least one pane"));
     QJsonArray five;
     for (int i = 0; i < 5; ++i) five.append(QJsonObject{});
-    EXPECT_TRUE(errorsOf(loadWithMaterials({{"panes", five}})).contains("materials.panes: at most 4 entries"));
+    EXPECT_TRUE(
+        errorsOf(loadWithMaterials({{"panes", five}})).contains("materials.panes: at most 4 entries"));
     EXPECT_TRUE(errorsOf(loadWithMaterials({{"wipe", true}, {"panes", QJsonArray{QJsonObject{}}}}))
                     .contains("materials.wipe: an A/B wipe needs two panes, the project has 1"));
     EXPECT_TRUE(errorsOf(loadWithMaterials({{"wipePosition", 1.5}})).contains("materials.wipePosition"));
-    EXPECT_TRUE(errorsOf(loadWithMaterials({{"camera", QJsonObject{{"pitch", 95}}}})).contains("materials.camera.pitch"));
+    EXPECT_TRUE(errorsOf(loadWithMaterials({{"camera", QJsonObject{{"pitch", 95}}}}))
+                    .contains("materials.camera.pitch"));
 }
 
 TEST(MaterialProjectFile, APaneNamingNoTextureSetIsAWarningNotARefusal)
 {
-    QJsonObject root{{"format", "strata-project"},
-                     {"version", 1},
-                     {"density", QJsonObject{{"preset", "sphere"}}},
-                     {"textureSets", QJsonArray{QJsonObject{{"name", "rock"}}}},
-                     {"triplanar", QJsonObject{{"x", "rock"}, {"yTop", "rock"}, {"yBottom", "rock"}, {"z", "rock"}}},
-                     {"materials", QJsonObject{{"panes", QJsonArray{QJsonObject{{"textureSet", "marble"}}}}}}};
+    QJsonObject root{
+        {"format", "strata-project"},
+        {"version", 1},
+        {"density", QJsonObject{{"preset", "sphere"}}},
+        {"textureSets", QJsonArray{QJsonObject{{"name", "rock"}}}},
+        {"triplanar", QJsonObject{{"x", "rock"}, {"yTop", "rock"}, {"yBottom", "rock"}, {"z", "rock"}}},
+        {"materials", QJsonObject{{"panes", QJsonArray{QJsonObject{{"textureSet", "marble"}}}}}}};
     const ProjectLoad r = parseProject(QJsonDocument(root).toJson(), "/p");
     ASSERT_TRUE(r.ok()) << errorsOf(r).toStdString();
     ASSERT_EQ(r.warnings.size(), 1u);
@@ -313,7 +322,8 @@ TEST(MaterialProjectFile, OldFilesWithoutAMaterialSectionGetTheDefaultPanes)
 
 TEST(MaterialProjectFile, OverridesReachPaneFields)
 {
-    QJsonObject root{{"format", "strata-project"}, {"version", 1}, {"density", QJsonObject{{"preset", "sphere"}}}};
+    QJsonObject root{
+        {"format", "strata-project"}, {"version", 1}, {"density", QJsonObject{{"preset", "sphere"}}}};
     ASSERT_EQ(applyOverride(root, "materials.panes[2].shape=cube"), std::nullopt);
     ASSERT_EQ(applyOverride(root, "materials.wipe=false"), std::nullopt);
     const ProjectLoad r = readProject(root, "/p");

@@ -1,0 +1,284 @@
+#include "MaterialRenderer.h"
+
+#include "MaterialLayout.h"
+#include "MaterialPresets.h"
+#include "OrbitCamera.h"
+#include "ShapeMesh.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cstddef>
+
+namespace strata::render {
+
+MaterialFrame materialFrame(const Project& project, int width, int height)
+{
+    MaterialFrame f;
+    f.panes = project.materials.panes;
+    f.camera = project.materials.camera;
+    f.light = project.light;
+    f.wipe = project.materials.wipe && f.panes.size() >= 2;
+    f.wipePosition = project.materials.wipePosition;
+    f.width = width;
+    f.height = height;
+    return f;
+}
+
+int labelScale(int imageHeight)
+{
+    return std::max(1, (imageHeight + 500) / 1000);
+}
+
+MaterialRenderer::~MaterialRenderer() = default; // GL objects need release() with a context
+
+bool MaterialRenderer::initialize()
+{
+    error_.clear();
+    for (auto [program, vs, fs] :
+         {std::tuple{&materialProgram_, "material.vert", "material.frag"},
+          std::tuple{&backgroundProgram_, "fullscreen.vert", "material_background.frag"}}) {
+        if (program->build(vs, fs)) continue;
+        error_ += (error_.empty() ? "" : "\n") + program->error();
+        if (!program->build(vs, "error.frag")) return false;
+    }
+    if (!target_.initialize()) error_ += (error_.empty() ? "" : "\n") + target_.error();
+    if (!labels_.initialize()) error_ += (error_.empty() ? "" : "\n") + labels_.error();
+    grey_ = uploadSolidTexture(3, {0.3f, 0.3f, 0.3f});
+    flatNormal_ = uploadSolidTexture(3, {0.5f, 0.5f, 1.0f});
+    flatHeight_ = uploadSolidTexture(1, {1.0f});
+    return true;
+}
+
+void MaterialRenderer::setPaneImages(const std::vector<ProjectionImages>& images)
+{
+    textures_.keepOnly(imagesOf(images));
+    images_ = images;
+}
+
+const MaterialRenderer::ShapeBuffers& MaterialRenderer::shape(MaterialShape s, float tiling)
+{
+    ShapeBuffers& b = shapes_[{int(s), tiling}];
+    b.used = true;
+    if (b.vao) return b;
+    const ShapeMesh mesh = makeShape(s, tiling);
+    glGenVertexArrays(1, &b.vao);
+    glGenBuffers(1, &b.vertices);
+    glGenBuffers(1, &b.indices);
+    glBindVertexArray(b.vao);
+    glBindBuffer(GL_ARRAY_BUFFER, b.vertices);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.vertices.size() * sizeof(ShapeVertex)),
+                 mesh.vertices.data(), GL_STATIC_DRAW);
+    const struct {
+        GLint size;
+        size_t offset;
+    } attributes[] = {{3, offsetof(ShapeVertex, position)},
+                      {3, offsetof(ShapeVertex, normal)},
+                      {4, offsetof(ShapeVertex, tangent)},
+                      {2, offsetof(ShapeVertex, uv)}};
+    for (GLuint i = 0; i < 4; ++i) {
+        glEnableVertexAttribArray(i);
+        glVertexAttribPointer(i, attributes[i].size, GL_FLOAT, GL_FALSE, sizeof(ShapeVertex),
+                              reinterpret_cast<const void*>(attributes[i].offset));
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.indices);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    b.indexCount = GLsizei(mesh.indices.size());
+    b.uvMax = mesh.uvMax;
+    return b;
+}
+
+void MaterialRenderer::drawPane(const MaterialFrame& f, size_t index, const glm::ivec4& rect,
+                                const glm::ivec4& tile, const glm::ivec4& scissor)
+{
+    if (scissor.z <= 0 || scissor.w <= 0) return;
+    const MaterialPane& pane = f.panes[index];
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(scissor.x, scissor.y, scissor.z, scissor.w);
+
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(backgroundProgram_.id());
+    glUniform4f(backgroundProgram_.uniform("u_pane"), float(rect.x - tile.x), float(rect.y - tile.y),
+                float(rect.z), float(rect.w));
+    glBindVertexArray(target_.emptyVertexArray());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+
+    // The pane's own projection, placed on the pane's rectangle of the whole image, then on this tile.
+    auto ndc = [&](glm::vec2 pixel) { return pixel / glm::vec2(f.width, f.height) * 2.0f - 1.0f; };
+    const glm::vec2 paneLo = ndc(glm::vec2(rect.x, rect.y)),
+                    paneHi = ndc(glm::vec2(rect.x + rect.z, rect.y + rect.w));
+    const glm::vec2 tileLo = ndc(glm::vec2(tile.x, tile.y)),
+                    tileHi = ndc(glm::vec2(tile.x + tile.z, tile.y + tile.w));
+    auto affine = [](glm::vec2 scale, glm::vec2 offset) {
+        glm::mat4 m(1.0f);
+        m[0][0] = scale.x;
+        m[1][1] = scale.y;
+        m[3][0] = offset.x;
+        m[3][1] = offset.y;
+        return m;
+    };
+    const glm::mat4 toImage = affine((paneHi - paneLo) * 0.5f, (paneHi + paneLo) * 0.5f);
+    const glm::mat4 toTile = affine(2.0f / (tileHi - tileLo), -(tileHi + tileLo) / (tileHi - tileLo));
+    const float aspect = float(rect.z) / float(std::max(rect.w, 1));
+    const float far = std::max(50.0f, f.camera.distance * 4.0f);
+    const glm::mat4 vp = toTile * toImage * OrbitCamera::projection(f.camera, aspect, far * 1e-4f, far) *
+                         OrbitCamera::view(f.camera);
+
+    const ShapeBuffers& buffers = shape(pane.shape, pane.tiling);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glClear(GL_DEPTH_BUFFER_BIT); // panes overlap in depth: each starts clean (within the scissor)
+    if (pane.shape == MaterialShape::Plane) {
+        glDisable(GL_CULL_FACE);
+    } else {
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+    }
+    const ShaderProgram& p = materialProgram_;
+    glUseProgram(p.id());
+    glUniformMatrix4fv(p.uniform("u_viewProjection"), 1, GL_FALSE, glm::value_ptr(vp));
+    const glm::vec3 eye = OrbitCamera::eye(f.camera), sun = sunDirection(f.light);
+    const glm::vec3 sunColour = f.light.colour * f.light.intensity;
+    glUniform3fv(p.uniform("u_eye"), 1, glm::value_ptr(eye));
+    glUniform3fv(p.uniform("u_sunDirection"), 1, glm::value_ptr(sun));
+    glUniform3fv(p.uniform("u_sunColour"), 1, glm::value_ptr(sunColour));
+    glUniform1f(p.uniform("u_skyIntensity"), f.light.skyIntensity);
+    glUniform1i(p.uniform("u_technique"), int(pane.technique));
+    glUniform1f(p.uniform("u_heightFactor"), pane.heightFactor);
+    glUniform1i(p.uniform("u_minLayers"), pane.minLayers);
+    glUniform1i(p.uniform("u_maxLayers"), std::max(pane.maxLayers, pane.minLayers));
+    glUniform1i(p.uniform("u_clipSilhouette"), pane.shape == MaterialShape::Plane ? 1 : 0);
+    glUniform2f(p.uniform("u_uvMax"), buffers.uvMax.x, buffers.uvMax.y);
+    const ProjectionImages none;
+    const ProjectionImages& images = index < images_.size() ? images_[index] : none;
+    const GLuint units[3] = {textures_.idFor(images.albedo, grey_.id),
+                             textures_.idFor(images.normal, flatNormal_.id),
+                             textures_.idFor(images.height, flatHeight_.id)};
+    for (int map = 0; map < 3; ++map) {
+        glActiveTexture(GL_TEXTURE0 + GLenum(map));
+        glBindTexture(GL_TEXTURE_2D, units[map]);
+    }
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(buffers.vao);
+    glDrawElements(GL_TRIANGLES, buffers.indexCount, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+}
+
+std::vector<Label> MaterialRenderer::labelsOf(const MaterialFrame& f,
+                                              const std::vector<glm::ivec4>& rects) const
+{
+    std::vector<Label> labels;
+    const int scale = labelScale(f.height), margin = 8 * scale;
+    // Bright enough to read as white after the view transform's highlight roll-off.
+    const glm::vec4 text(3.0f, 3.0f, 3.0f, 1.0f);
+    for (size_t i = 0; i < f.panes.size() && i < rects.size(); ++i) {
+        std::string words = materialPaneLabel(f.panes[i]).toStdString();
+        if (f.wipe) words = std::string(i == 0 ? "A: " : "B: ") + words;
+        const glm::ivec4& r = rects[i];
+        // Cut to the pane (half the view each in a wipe), with an ellipsis to say so.
+        const int room = (f.wipe ? r.z / 2 : r.z) - 2 * margin - 2 * LabelText::kPadding * scale;
+        const auto fits = size_t(std::max(room / (LabelText::kCellWidth * scale), 0));
+        if (fits < 4) continue;
+        if (words.size() > fits) words = words.substr(0, fits - 3) + "...";
+        const glm::ivec2 box = LabelText::boxSize(words, scale);
+        // Top left of its pane; in a wipe, B's label at the top right so the two never overlap.
+        const int x = f.wipe && i == 1 ? r.x + r.z - margin - box.x : r.x + margin;
+        labels.push_back({words, {x, r.y + r.w - margin - box.y}, text, {0.0f, 0.0f, 0.0f, 0.55f}});
+    }
+    return labels;
+}
+
+void MaterialRenderer::renderScene(const MaterialFrame& f)
+{
+    const glm::ivec4 tile = f.tile.z > 0 ? f.tile : glm::ivec4(0, 0, f.width, f.height);
+    target_.begin({tile.z, tile.w});
+    for (auto& [key, buffers] : shapes_) buffers.used = false;
+
+    const std::vector<glm::ivec4> rects = materialPaneRects(int(f.panes.size()), f.width, f.height, f.wipe);
+    // Scissor rectangles in the tile's pixels: each pane's rectangle, or in a wipe each side of the line.
+    auto inTile = [&](glm::ivec4 r) {
+        const int x0 = std::max(r.x, tile.x), y0 = std::max(r.y, tile.y);
+        const int x1 = std::min(r.x + r.z, tile.x + tile.z), y1 = std::min(r.y + r.w, tile.y + tile.w);
+        return glm::ivec4(x0 - tile.x, y0 - tile.y, x1 - x0, y1 - y0);
+    };
+    const int lineX = wipeLineX(f.wipePosition, f.width);
+    for (size_t i = 0; i < rects.size(); ++i) {
+        glm::ivec4 visible = rects[i];
+        if (f.wipe)
+            visible =
+                i == 0 ? glm::ivec4(0, 0, lineX, f.height) : glm::ivec4(lineX, 0, f.width - lineX, f.height);
+        drawPane(f, i, rects[i], tile, inTile(visible));
+    }
+    if (!f.wipe && rects.size() > 1) {
+        // Thin dark rules between panes, so neighbouring backdrops do not run into each other.
+        const int scale = labelScale(f.height);
+        glEnable(GL_SCISSOR_TEST);
+        glClearColor(0.01f, 0.01f, 0.01f, 1.0f);
+        for (const glm::ivec4& r : rects)
+            for (const glm::ivec4 rule :
+                 {glm::ivec4(r.x, r.y, r.x > 0 ? scale : 0, r.w),
+                  glm::ivec4(r.x, r.y + r.w - scale, r.y + r.w < f.height ? r.z : 0, scale)}) {
+                const glm::ivec4 s = inTile(rule);
+                if (rule.z <= 0 || s.z <= 0 || s.w <= 0) continue;
+                glScissor(s.x, s.y, s.z, s.w);
+                glClear(GL_COLOR_BUFFER_BIT);
+            }
+        glDisable(GL_SCISSOR_TEST);
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    }
+    if (f.wipe) {
+        // The split line, with a grip in its middle where the viewport lets it be dragged.
+        const int scale = labelScale(f.height);
+        glEnable(GL_SCISSOR_TEST);
+        glClearColor(2.0f, 2.0f, 2.0f, 1.0f);
+        for (const glm::ivec4 r :
+             {glm::ivec4(lineX - scale, 0, 2 * scale, f.height),
+              glm::ivec4(lineX - 4 * scale, f.height / 2 - 20 * scale, 8 * scale, 40 * scale)}) {
+            const glm::ivec4 s = inTile(r);
+            if (s.z <= 0 || s.w <= 0) continue;
+            glScissor(s.x, s.y, s.z, s.w);
+            glClear(GL_COLOR_BUFFER_BIT);
+        }
+        glDisable(GL_SCISSOR_TEST);
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    }
+    if (f.labels) labels_.draw(labelsOf(f, rects), tile, labelScale(f.height));
+    target_.resolve();
+
+    // Shapes no pane used this frame (an edited tiling) are freed.
+    for (auto it = shapes_.begin(); it != shapes_.end();) {
+        if (it->second.used) {
+            ++it;
+            continue;
+        }
+        glDeleteVertexArrays(1, &it->second.vao);
+        glDeleteBuffers(1, &it->second.vertices);
+        glDeleteBuffers(1, &it->second.indices);
+        it = shapes_.erase(it);
+    }
+}
+
+void MaterialRenderer::release()
+{
+    materialProgram_.release();
+    backgroundProgram_.release();
+    target_.release();
+    labels_.release();
+    textures_.release();
+    images_.clear();
+    for (auto& [key, b] : shapes_) {
+        glDeleteVertexArrays(1, &b.vao);
+        glDeleteBuffers(1, &b.vertices);
+        glDeleteBuffers(1, &b.indices);
+    }
+    shapes_.clear();
+    for (GpuTexture* t : {&grey_, &flatNormal_, &flatHeight_}) releaseTexture(*t);
+}
+
+} // namespace strata::render

@@ -1,0 +1,69 @@
+#pragma once
+// Draws the material view, with whatever GL context is current: 1 to 4 panes side by side (or two panes
+// split by an A/B wipe line), each a shape with its own texture set, technique and height factor, all
+// seen through one orbit camera and lit by one sun; each pane labelled with its settings. Shaded by
+// shaders/material.frag with the techniques of shaders/parallax.glsl. Two steps like every renderer:
+// renderScene() into the scene-linear HDR target, present() through the view transform.
+
+#include "ColourConfig.h"
+#include "GpuTextureCache.h"
+#include "LabelText.h"
+#include "MaterialFrame.h"
+#include "SceneTarget.h"
+#include "ShaderProgram.h"
+#include "TerrainTextures.h"
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace strata::render {
+
+class MaterialRenderer {
+public:
+    ~MaterialRenderer();
+
+    // With a context current; false with error() set when a shader or the label font is missing.
+    bool initialize();
+    // Each pane's images, in pane order (albedo, normal, height; missing maps draw neutral stand-ins).
+    void setPaneImages(const std::vector<ProjectionImages>& images);
+    void renderScene(const MaterialFrame& frame);
+    void setColourConfig(std::shared_ptr<const ColourConfig> config)
+    {
+        target_.setColourConfig(std::move(config));
+    }
+    void present(GLuint framebuffer, const ColourSettings& colour)
+    {
+        target_.present(framebuffer, colour, false);
+    }
+    const std::string& colourError() const { return target_.colourError(); }
+    void readScene(uint16_t* rgbaHalf) { target_.read(rgbaHalf); }
+    void release();
+
+    const std::string& error() const { return error_; }
+    glm::ivec2 sceneSize() const { return target_.size(); }
+
+private:
+    struct ShapeBuffers {
+        GLuint vao = 0, vertices = 0, indices = 0;
+        GLsizei indexCount = 0;
+        glm::vec2 uvMax{1.0f};
+        bool used = false;
+    };
+    const ShapeBuffers& shape(MaterialShape shape, float tiling);
+    void drawPane(const MaterialFrame& f, size_t pane, const glm::ivec4& rect, const glm::ivec4& tile,
+                  const glm::ivec4& scissor);
+    std::vector<Label> labelsOf(const MaterialFrame& f, const std::vector<glm::ivec4>& rects) const;
+
+    ShaderProgram materialProgram_, backgroundProgram_;
+    SceneTarget target_;
+    LabelText labels_;
+    std::map<std::pair<int, float>, ShapeBuffers> shapes_; // by (shape, tiling)
+    std::vector<ProjectionImages> images_;
+    GpuTextureCache textures_;
+    GpuTexture grey_, flatNormal_, flatHeight_;
+    std::string error_;
+};
+
+} // namespace strata::render

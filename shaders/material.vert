@@ -1,0 +1,22 @@
+#version 430 core
+// A material preview shape (core/ShapeMesh.h): position, normal, tangent with the bitangent's sign, uv.
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_tangent;
+layout(location = 3) in vec2 a_uv;
+
+uniform mat4 u_viewProjection;
+
+out vec3 v_position;
+out vec3 v_normal;
+out vec4 v_tangent;
+out vec2 v_uv;
+
+void main()
+{
+    v_position = a_position;
+    v_normal = a_normal;
+    v_tangent = a_tangent;
+    v_uv = a_uv;
+    gl_Position = u_viewProjection * vec4(a_position, 1.0);
+}
