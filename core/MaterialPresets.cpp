@@ -32,17 +32,17 @@ QString techniqueWords(ParallaxTechnique t)
     case ParallaxTechnique::ColourOnly:
         return QStringLiteral("colour only");
     case ParallaxTechnique::NormalMapping:
-        return QStringLiteral("normal mapping");
+        return QStringLiteral("normal map");
     case ParallaxTechnique::ParallaxOffset:
-        return QStringLiteral("parallax offset");
+        return QStringLiteral("offset");
     case ParallaxTechnique::ParallaxOffsetLimited:
-        return QStringLiteral("offset limiting");
+        return QStringLiteral("offset limited");
     case ParallaxTechnique::SteepParallax:
-        return QStringLiteral("steep parallax");
+        return QStringLiteral("steep");
     case ParallaxTechnique::Occlusion:
-        return QStringLiteral("occlusion");
+        return QStringLiteral("POM");
     case ParallaxTechnique::OcclusionShadowed:
-        return QStringLiteral("occlusion + shadow");
+        return QStringLiteral("POM + shadow");
     }
     return {};
 }

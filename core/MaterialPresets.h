@@ -29,7 +29,7 @@ std::optional<MaterialViewSettings> applyMaterialPreset(const QString& name,
 // The pane a new project gets, and a user adding a pane: the parameter table's defaults.
 MaterialPane defaultMaterialPane();
 
-// A pane's settings in a few words, for its label: "occlusion + shadow, h 0.05, 8-32 layers, brick".
+// A pane's settings in a few words, for its label: "POM + shadow, h 0.05, 8-32 layers, brick".
 QString materialPaneLabel(const MaterialPane& pane);
 
 } // namespace strata

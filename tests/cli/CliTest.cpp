@@ -116,7 +116,7 @@ TEST(Cli, RenderDrawsTheMaterialViewAndItsPresets)
         strata({"render", kSphere, "-o", png, "--size", "320x180", "--view", "materials"});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(
-        r.out.contains("320x180, material view: normal mapping, brick | parallax offset, h 0.05, brick"))
+        r.out.contains("320x180, material view: normal map, brick | offset, h 0.05, brick"))
         << r.out.toStdString();
     // The image carries the project with the view it shows, so opening it opens the material view.
     QString error;
@@ -127,7 +127,7 @@ TEST(Cli, RenderDrawsTheMaterialViewAndItsPresets)
     const CommandResult fig7 =
         strata({"render", kSphere, "-o", png, "--size", "320x180", "--materials-preset", "figure7"});
     ASSERT_EQ(fig7.exitCode, 0) << fig7.err.toStdString();
-    EXPECT_TRUE(fig7.out.contains("material view: normal mapping, brick | parallax offset, h 0.06, brick"))
+    EXPECT_TRUE(fig7.out.contains("material view: normal map, brick | offset, h 0.06, brick"))
         << fig7.out.toStdString();
     const CommandResult wipe =
         strata({"render", kSphere, "-o", png, "--size", "320x180", "--materials-preset", "wipe"});

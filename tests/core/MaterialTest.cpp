@@ -205,12 +205,12 @@ TEST(MaterialPresets, LabelsSayTheSettingsThatMatterForTheTechnique)
 {
     MaterialPane p = defaultMaterialPane();
     p.technique = ParallaxTechnique::NormalMapping;
-    EXPECT_EQ(materialPaneLabel(p), "normal mapping, brick");
+    EXPECT_EQ(materialPaneLabel(p), "normal map, brick");
     p.technique = ParallaxTechnique::ParallaxOffset;
     p.heightFactor = 0.25f;
-    EXPECT_EQ(materialPaneLabel(p), "parallax offset, h 0.25, brick");
+    EXPECT_EQ(materialPaneLabel(p), "offset, h 0.25, brick");
     p.technique = ParallaxTechnique::OcclusionShadowed;
-    EXPECT_EQ(materialPaneLabel(p), "occlusion + shadow, h 0.25, 8-32 layers, brick");
+    EXPECT_EQ(materialPaneLabel(p), "POM + shadow, h 0.25, 8-32 layers, brick");
 }
 
 TEST(MaterialLayout, PanesSplitTheViewAndTheWipeOverlaysTwo)

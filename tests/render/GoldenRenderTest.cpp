@@ -5,6 +5,7 @@
 #include "GoldenImage.h"
 #include "GpuTerrainMesher.h"
 #include "HeadlessGlContext.h"
+#include "MaterialPresets.h"
 #include "OffscreenRender.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
@@ -14,6 +15,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 
 namespace strata {
 namespace {
@@ -135,6 +137,85 @@ TEST(GoldenRender, GpuMesherMatchesTheCpuGolden)
 
 // The comparison is not vacuous: a smaller sphere against the sphere's golden fails, and the output is
 // saved beside the golden for a look.
+// The material view of the sphere project (any project has the panes), edited by `edit`.
+std::string renderMaterials(const std::function<void(Project&)>& edit, int w, int h, const std::string& name)
+{
+    unsetenv("DISPLAY");
+    render::HeadlessGlContext gl;
+    if (!gl.create()) return gl.error();
+    const ProjectLoad r = loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json"));
+    if (!r.ok()) return "project did not load";
+    Project p = *r.project;
+    edit(p);
+    render::TextureCache cache(render::ColourConfig::bundled());
+    QStringList warnings;
+    const auto images = render::loadMaterialImages(p, cache, warnings);
+    if (!warnings.isEmpty()) return warnings.join(QLatin1Char('\n')).toStdString();
+    render::RenderedImage image;
+    std::string warning;
+    const std::string e =
+        render::renderMaterialImage(p, images, w, h, image, 4096, render::ColourConfig::bundled(), &warning);
+    if (!e.empty()) return e;
+    if (!warning.empty()) return warning;
+    return test::compareWithGolden(image, name, kTolerance);
+}
+
+// One pane of brick on the plane, close and at a low angle where the techniques differ most.
+void onePlane(Project& p, ParallaxTechnique t)
+{
+    p.materials.panes.resize(1);
+    p.materials.panes[0].technique = t;
+    p.materials.panes[0].heightFactor = 0.06f;
+    p.materials.camera.distance = 2.4f;
+    p.materials.camera.pitch = 28.0f;
+}
+
+TEST(GoldenMaterials, EveryTechniqueOnThePlane)
+{
+    const std::pair<ParallaxTechnique, const char*> techniques[] = {
+        {ParallaxTechnique::ColourOnly, "colour"},
+        {ParallaxTechnique::NormalMapping, "normal"},
+        {ParallaxTechnique::ParallaxOffset, "offset"},
+        {ParallaxTechnique::ParallaxOffsetLimited, "offsetLimited"},
+        {ParallaxTechnique::SteepParallax, "steep"},
+        {ParallaxTechnique::Occlusion, "occlusion"},
+        {ParallaxTechnique::OcclusionShadowed, "occlusionShadowed"}};
+    for (const auto& [technique, name] : techniques)
+        EXPECT_EQ(renderMaterials([t = technique](Project& p) { onePlane(p, t); }, 240, 160,
+                                  std::string("materials-") + name),
+                  "")
+            << name;
+}
+
+TEST(GoldenMaterials, ShapesCarryTheirTangentFrames)
+{
+    EXPECT_EQ(renderMaterials([](Project& p) { p.materials = *applyMaterialPreset("shapes", p.materials); }, 480,
+                              270, "materials-shapes"),
+              "");
+}
+
+TEST(GoldenMaterials, TheSeedsFigures7And8AndTheWipe)
+{
+    for (const char* preset : {"figure7", "figure8", "wipe"})
+        EXPECT_EQ(renderMaterials([preset](Project& p) { p.materials = *applyMaterialPreset(preset, p.materials); },
+                                  480, 270, std::string("materials-") + preset),
+                  "")
+            << preset;
+}
+
+TEST(GoldenMaterials, TheLightSweptAcrossTheReliefMovesItsShadows)
+{
+    // The same pane lit from the other side: the self-shadows must move, not just the shading.
+    EXPECT_EQ(renderMaterials(
+                  [](Project& p) {
+                      onePlane(p, ParallaxTechnique::OcclusionShadowed);
+                      p.light.azimuth += 180.0f;
+                      p.light.elevation = 25.0f;
+                  },
+                  240, 160, "materials-occlusionShadowed-lightBehind"),
+              "");
+}
+
 TEST(GoldenRender, ADifferentImageFailsAndIsSavedBesideTheGolden)
 {
     const std::string result = renderBundled("sphere", {"density.radius=0.6"}, 192, 144, "sphere");
