@@ -6,6 +6,7 @@
 #include "TriplanarImages.h"
 
 #include "ImageFile.h"
+#include "MaterialPresets.h"
 #include "ProjectFile.h"
 
 #include <QAction>
@@ -40,6 +41,7 @@ MainWindow::MainWindow(QWidget* parent)
         // reads no file and has nothing new to say.
         QStringList reported;
         viewport_->setTextures(render::loadTriplanarImages(project_, *textureCache_, reported));
+        viewport_->setMaterialImages(render::loadMaterialImages(project_, *textureCache_, reported));
         textureStatus_ = warnings.isEmpty()
                              ? tr("%n texture image(s) loaded", nullptr, loaded)
                              : tr("%n texture image(s) loaded; shown as a checker: %1", nullptr, loaded)
@@ -100,6 +102,12 @@ MainWindow::MainWindow(QWidget* parent)
     });
     connect(viewport_, &TerrainViewport::cameraChanged, this,
             [this](const CameraSettings& c) { project_.camera = c; });
+    connect(viewport_, &TerrainViewport::materialCameraChanged, this,
+            [this](const CameraSettings& c) { project_.materials.camera = c; });
+    connect(viewport_, &TerrainViewport::lightChanged, this,
+            [this](const LightSettings& l) { project_.light = l; });
+    connect(viewport_, &TerrainViewport::wipeMoved, this,
+            [this](float x) { project_.materials.wipePosition = x; });
     createMenus();
     setWindowTitle(tr("Strata"));
     if (!colourWarning.empty()) configNotice_ = tr("Colour: %1").arg(QString::fromStdString(colourWarning));
@@ -129,8 +137,52 @@ void MainWindow::createMenus()
     frame->setShortcut(Qt::Key_F);
     // Back to the camera the project file holds.
     view->addAction(tr("&Reset Camera"), this, [this] {
+        if (project_.view.mode == ViewMode::Materials) {
+            project_.materials.camera = savedMaterialCamera_;
+            viewport_->setMaterials(project_.materials);
+            return;
+        }
         project_.camera = savedCamera_;
         viewport_->setCamera(savedCamera_);
+    });
+    view->addSeparator();
+    auto* views = new QActionGroup(this);
+    const std::tuple<QString, ViewMode, const char*, Qt::Key> viewModes[] = {
+        {tr("&Terrain"), ViewMode::Terrain, "actionTerrainView", Qt::Key_1},
+        {tr("&Materials Side by Side"), ViewMode::Materials, "actionMaterialView", Qt::Key_2}};
+    for (const auto& [label, mode, name, key] : viewModes) {
+        QAction* a = view->addAction(label);
+        a->setObjectName(QLatin1String(name));
+        a->setCheckable(true);
+        a->setShortcut(QKeySequence(Qt::CTRL | key));
+        views->addAction(a);
+        connect(a, &QAction::triggered, this, [this, m = mode] { setViewMode(m); });
+    }
+    QMenu* layouts = view->addMenu(tr("Material &Layout"));
+    layouts->setObjectName(QStringLiteral("menuMaterialLayout"));
+    for (const MaterialPreset& preset : materialPresets()) {
+        const QString name = QString::fromLatin1(preset.name);
+        QAction* a = layouts->addAction(presetTitle(name));
+        a->setObjectName(QStringLiteral("actionMaterialPreset_") + name);
+        a->setToolTip(QString::fromLatin1(preset.description));
+        a->setStatusTip(a->toolTip());
+        connect(a, &QAction::triggered, this, [this, name] {
+            project_.materials = *applyMaterialPreset(name, project_.materials);
+            viewport_->setMaterials(project_.materials);
+            reloadMaterialImages();
+            setViewMode(ViewMode::Materials);
+        });
+    }
+    wipeAction_ = view->addAction(tr("A/B &Wipe"));
+    wipeAction_->setObjectName(QStringLiteral("actionWipe"));
+    wipeAction_->setCheckable(true);
+    wipeAction_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_W)); // Ctrl+W is Close
+    wipeAction_->setToolTip(tr("Panes 1 and 2 over the whole view, split by a line you drag"));
+    connect(wipeAction_, &QAction::toggled, this, [this](bool on) {
+        if (on == project_.materials.wipe) return;
+        project_.materials.wipe = on && project_.materials.panes.size() >= 2;
+        viewport_->setMaterials(project_.materials);
+        if (on) setViewMode(ViewMode::Materials);
     });
     view->addSeparator();
     auto* group = new QActionGroup(this);
@@ -184,6 +236,7 @@ bool MainWindow::openProject(const QString& path)
     notify(configNotice_); // a broken $OCIO stays reported; the last project's notes go
     project_ = *r.project;
     savedCamera_ = project_.camera;
+    savedMaterialCamera_ = project_.materials.camera;
     path_ = path;
     setWindowTitle(tr("%1 - Strata").arg(QFileInfo(path).fileName()));
     viewport_->setCamera(project_.camera);
@@ -191,6 +244,8 @@ bool MainWindow::openProject(const QString& path)
     viewport_->setShading(project_);
     viewport_->setColour(project_.colour);
     viewport_->setDebugView(project_.view.debug);
+    viewport_->setMaterials(project_.materials);
+    setViewMode(project_.view.mode);
     viewport_->setFallbackBounds(project_.grid.boundsMin, project_.grid.boundsMax);
     if (glFailure_.isEmpty()) meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));
     for (const Diagnostic& w : r.warnings) notify(tr("Warning: %1").arg(w.toString()));
@@ -199,6 +254,33 @@ bool MainWindow::openProject(const QString& path)
     textureStatus_.clear();
     textures_->request(project_.textureSets);
     return true;
+}
+
+void MainWindow::setViewMode(ViewMode mode)
+{
+    project_.view.mode = mode;
+    viewport_->setViewMode(mode);
+    const char* name = mode == ViewMode::Materials ? "actionMaterialView" : "actionTerrainView";
+    if (auto* a = findChild<QAction*>(QLatin1String(name))) a->setChecked(true);
+    wipeAction_->setEnabled(project_.materials.panes.size() >= 2);
+    wipeAction_->setChecked(project_.materials.wipe);
+}
+
+void MainWindow::reloadMaterialImages()
+{
+    // The sets are the project's, loaded with it; only the panes' choice of set changed.
+    QStringList warnings;
+    viewport_->setMaterialImages(render::loadMaterialImages(project_, *textureCache_, warnings));
+}
+
+QString MainWindow::presetTitle(const QString& name)
+{
+    if (name == QLatin1String("techniques")) return tr("Four &Techniques");
+    if (name == QLatin1String("figure7")) return tr("Normal vs Parallax (seed figure &7)");
+    if (name == QLatin1String("figure8")) return tr("Height Factor Too Low vs Too High (seed figure &8)");
+    if (name == QLatin1String("shapes")) return tr("&Shapes");
+    if (name == QLatin1String("wipe")) return tr("Normal vs Occlusion, A/B &Wipe");
+    return name;
 }
 
 QString MainWindow::statistics(const Mesh& mesh, const TerrainBuildStats& stats) const

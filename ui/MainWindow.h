@@ -9,6 +9,7 @@
 
 #include <memory>
 
+class QAction;
 class QLabel;
 class QProgressBar;
 
@@ -47,6 +48,9 @@ public:
 
 private:
     void createMenus();
+    void setViewMode(ViewMode mode);
+    void reloadMaterialImages();
+    static QString presetTitle(const QString& presetName);
     void onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats);
     QString statistics(const Mesh& mesh, const TerrainBuildStats& stats) const;
     void showGlFailure(const QString& message);
@@ -54,11 +58,13 @@ private:
 
     Project project_;
     CameraSettings savedCamera_; // as the project file has it
+    CameraSettings savedMaterialCamera_;
     QString path_;
     TerrainViewport* viewport_ = nullptr;
     TerrainRebuilder* rebuilder_ = nullptr;
     std::shared_ptr<strata::render::TextureCache> textureCache_;
     TextureLoader* textures_ = nullptr;
+    QAction* wipeAction_ = nullptr;
     QLabel* meshLabel_ = nullptr;
     QLabel* noticeLabel_ = nullptr;
     QLabel* mesherLabel_ = nullptr;

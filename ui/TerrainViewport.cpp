@@ -1,4 +1,5 @@
 // libepoxy first: it must precede the GL headers Qt's includes bring.
+#include "MaterialRenderer.h"
 #include "TerrainRenderer.h"
 
 #include "GlDriver.h"
@@ -7,6 +8,7 @@
 
 #include "TerrainViewport.h"
 
+#include "MaterialLayout.h"
 #include "OrbitCamera.h"
 #include "Project.h"
 
@@ -15,6 +17,7 @@
 #include <QWheelEvent>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace strata::ui {
@@ -29,6 +32,7 @@ constexpr double kGpuSliceMs = 12.0;
 TerrainViewport::TerrainViewport(QWidget* parent)
     : QOpenGLWidget(parent)
     , renderer_(std::make_unique<render::TerrainRenderer>())
+    , materials_(std::make_unique<render::MaterialRenderer>())
     , gpu_(std::make_unique<render::GpuTerrainMesher>())
     , gpuTimer_(new QTimer(this))
 {
@@ -38,8 +42,10 @@ TerrainViewport::TerrainViewport(QWidget* parent)
     const Project defaults = Project::defaults();
     frame_.camera = defaults.camera;
     frame_.light = defaults.light;
+    materialFrame_ = render::materialFrame(defaults, 1, 1);
     colour_ = defaults.colour;
     setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true); // the wipe line's cursor
     setMinimumSize(320, 240);
 }
 
@@ -57,6 +63,7 @@ void TerrainViewport::releaseGl()
     makeCurrent();
     gpuTimer_->stop();
     renderer_->release();
+    materials_->release();
     gpu_->release();
     doneCurrent();
     glReady_ = false;
@@ -90,6 +97,11 @@ void TerrainViewport::initializeGL()
     Q_EMIT mesherChosen(gpuMeshing_, QString::fromStdString(choice.reason));
     if (!renderer_->error().empty()) Q_EMIT colourProblem(QString::fromStdString(renderer_->error()));
     renderer_->setColourConfig(colourConfig_);
+    // The material view draws with the same context; a failure there leaves the terrain view working.
+    if (!materials_->initialize() || !materials_->error().empty())
+        Q_EMIT colourProblem(tr("material view: %1").arg(QString::fromStdString(materials_->error())));
+    materials_->setColourConfig(colourConfig_);
+    materialImagesDirty_ = true;
     glReady_ = true;
     meshDirty_ = mesh_ != nullptr;
     if (pendingTerrain_) requestTerrain(*std::exchange(pendingTerrain_, nullptr));
@@ -114,12 +126,28 @@ void TerrainViewport::paintGL()
         texturesDirty_ = false;
     }
     const qreal dpr = devicePixelRatioF();
-    render::PreviewFrame f = frame_;
-    f.width = int(width() * dpr);
-    f.height = int(height() * dpr);
-    renderer_->renderScene(f);
-    renderer_->present(defaultFramebufferObject(), colour_);
-    const QString colourError = QString::fromStdString(renderer_->colourError());
+    std::string colourProblemText;
+    if (mode_ == ViewMode::Materials) {
+        if (materialImagesDirty_) {
+            materials_->setPaneImages(materialImages_);
+            materialImagesDirty_ = false;
+        }
+        render::MaterialFrame f = materialFrame_;
+        f.light = frame_.light;
+        f.width = int(width() * dpr);
+        f.height = int(height() * dpr);
+        materials_->renderScene(f);
+        materials_->present(defaultFramebufferObject(), colour_);
+        colourProblemText = materials_->colourError();
+    } else {
+        render::PreviewFrame f = frame_;
+        f.width = int(width() * dpr);
+        f.height = int(height() * dpr);
+        renderer_->renderScene(f);
+        renderer_->present(defaultFramebufferObject(), colour_);
+        colourProblemText = renderer_->colourError();
+    }
+    const QString colourError = QString::fromStdString(colourProblemText);
     if (colourError != lastColourError_) {
         lastColourError_ = colourError;
         Q_EMIT colourProblem(colourError); // empty: it is solved
@@ -212,6 +240,7 @@ void TerrainViewport::setColourConfig(std::shared_ptr<const render::ColourConfig
     if (glReady_) {
         makeCurrent();
         renderer_->setColourConfig(colourConfig_);
+        materials_->setColourConfig(colourConfig_);
         doneCurrent();
     }
     update();
@@ -223,6 +252,28 @@ void TerrainViewport::setDebugView(DebugView view)
     update();
 }
 
+void TerrainViewport::setViewMode(ViewMode mode)
+{
+    mode_ = mode;
+    update();
+}
+
+void TerrainViewport::setMaterials(const MaterialViewSettings& m)
+{
+    materialFrame_.panes = m.panes;
+    materialFrame_.camera = m.camera;
+    materialFrame_.wipe = m.wipe && m.panes.size() >= 2;
+    materialFrame_.wipePosition = m.wipePosition;
+    update();
+}
+
+void TerrainViewport::setMaterialImages(const std::vector<render::ProjectionImages>& images)
+{
+    materialImages_ = images;
+    materialImagesDirty_ = true;
+    update();
+}
+
 void TerrainViewport::setFallbackBounds(glm::vec3 lo, glm::vec3 hi)
 {
     boundsLo_ = lo;
@@ -231,6 +282,16 @@ void TerrainViewport::setFallbackBounds(glm::vec3 lo, glm::vec3 hi)
 
 void TerrainViewport::frameAll()
 {
+    if (mode_ == ViewMode::Materials) {
+        // Every shape fits this box (core/ShapeMesh.h); the panes share the camera, so frame one pane.
+        CameraSettings c = materialFrame_.camera;
+        const auto rects =
+            materialPaneRects(int(materialFrame_.panes.size()), width(), height(), materialFrame_.wipe);
+        const float aspect = rects.empty() ? 1.0f : float(rects[0].z) / float(std::max(rects[0].w, 1));
+        OrbitCamera::frame(c, glm::vec3(-1.0f), glm::vec3(1.0f), aspect);
+        changeCamera(c);
+        return;
+    }
     glm::vec3 lo = boundsLo_, hi = boundsHi_;
     if (mesh_ && !mesh_->positions.empty()) {
         lo = hi = mesh_->positions.front();
@@ -244,26 +305,71 @@ void TerrainViewport::frameAll()
     changeCamera(c);
 }
 
+CameraSettings& TerrainViewport::activeCamera()
+{
+    return mode_ == ViewMode::Materials ? materialFrame_.camera : frame_.camera;
+}
+
 void TerrainViewport::changeCamera(const CameraSettings& c)
 {
-    frame_.camera = c;
+    activeCamera() = c;
     update();
-    Q_EMIT cameraChanged(frame_.camera);
+    if (mode_ == ViewMode::Materials)
+        Q_EMIT materialCameraChanged(c);
+    else
+        Q_EMIT cameraChanged(c);
+}
+
+bool TerrainViewport::nearWipeLine(QPointF position) const
+{
+    if (mode_ != ViewMode::Materials || !materialFrame_.wipe) return false;
+    return std::abs(position.x() - double(wipeLineX(materialFrame_.wipePosition, width()))) <= 6.0;
 }
 
 void TerrainViewport::mousePressEvent(QMouseEvent* e)
 {
     lastMouse_ = e->position().toPoint();
-    dragging_ = e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton;
+    const bool sweepLight = e->button() == Qt::RightButton ||
+                            (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ControlModifier));
+    if (sweepLight)
+        drag_ = Drag::Light;
+    else if (e->button() == Qt::LeftButton && nearWipeLine(e->position()))
+        drag_ = Drag::Wipe;
+    else if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton)
+        drag_ = Drag::Camera;
+    else
+        drag_ = Drag::None;
 }
 
 void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
 {
-    if (!dragging_) return;
+    if (drag_ == Drag::None) {
+        // The split line says it can be dragged.
+        setCursor(nearWipeLine(e->position()) ? Qt::SplitHCursor : Qt::ArrowCursor);
+        return;
+    }
     const QPoint p = e->position().toPoint();
     const QPoint d = p - lastMouse_;
     lastMouse_ = p;
-    CameraSettings c = frame_.camera;
+    if (drag_ == Drag::Wipe) {
+        materialFrame_.wipePosition =
+            std::clamp(float(e->position().x()) / float(std::max(width(), 1)), 0.0f, 1.0f);
+        update();
+        Q_EMIT wipeMoved(materialFrame_.wipePosition);
+        return;
+    }
+    if (drag_ == Drag::Light) {
+        // Across: the sun goes round; up and down: it rises and sets (never below -10 degrees, where
+        // nothing is lit, nor past the zenith).
+        frame_.light.azimuth =
+            std::remainder(frame_.light.azimuth + float(d.x()) * kOrbitDegreesPerPixel, 360.0f);
+        frame_.light.elevation =
+            std::clamp(frame_.light.elevation - float(d.y()) * kOrbitDegreesPerPixel, -10.0f, 90.0f);
+        update();
+        Q_EMIT lightChanged(frame_.light);
+        return;
+    }
+    CameraSettings c = activeCamera();
     const bool pan = (e->buttons() & Qt::MiddleButton) || (e->modifiers() & Qt::ShiftModifier);
     if (pan)
         OrbitCamera::pan(c, float(d.x()), float(d.y()), float(height()));
@@ -274,12 +380,12 @@ void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
 
 void TerrainViewport::mouseReleaseEvent(QMouseEvent*)
 {
-    dragging_ = false;
+    drag_ = Drag::None;
 }
 
 void TerrainViewport::wheelEvent(QWheelEvent* e)
 {
-    CameraSettings c = frame_.camera;
+    CameraSettings c = activeCamera();
     OrbitCamera::zoom(c, float(e->angleDelta().y()) / 120.0f);
     changeCamera(c);
 }

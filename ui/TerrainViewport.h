@@ -1,8 +1,11 @@
 #pragma once
-// The OpenGL viewport: hands render its framebuffer and an orbit camera driven Blender-style
-// (drag: orbit, shift-drag or middle-drag: pan, wheel: zoom; the window binds F to frameAll()).
+// The OpenGL viewport: the terrain view or the material view, each with its own orbit camera driven
+// Blender-style (drag: orbit, shift-drag or middle-drag: pan, wheel: zoom; the window binds F to
+// frameAll()). Right-drag or ctrl-drag sweeps the sun in either view; in an A/B wipe, dragging the split
+// line moves it.
 
 #include "GpuMeshStats.h"
+#include "MaterialFrame.h"
 #include "Mesh.h"
 #include "PreviewFrame.h"
 #include "Project.h"
@@ -19,6 +22,7 @@
 namespace strata::render {
 class ColourConfig;
 class GpuTerrainMesher;
+class MaterialRenderer;
 class TerrainRenderer; // behind a pointer: its header brings libepoxy, which must precede Qt's GL headers
 } // namespace strata::render
 
@@ -47,6 +51,13 @@ public:
     // The OCIO config the final pass uses (MainWindow loads it once for the viewport and the textures).
     void setColourConfig(std::shared_ptr<const render::ColourConfig> config);
     void setDebugView(DebugView view);
+    // Which view is drawn, and what the material view shows (panes, their camera, the wipe).
+    void setViewMode(ViewMode mode);
+    ViewMode viewMode() const { return mode_; }
+    void setMaterials(const MaterialViewSettings& materials);
+    const render::MaterialFrame& materialFrame() const { return materialFrame_; }
+    // Each pane's images, in pane order; uploaded at the next frame.
+    void setMaterialImages(const std::vector<render::ProjectionImages>& images);
     DebugView debugView() const { return frame_.debug; }
     // Targets the mesh's bounds (the grid's when there is no mesh).
     void frameAll();
@@ -64,6 +75,9 @@ Q_SIGNALS:
     void gpuMeshStarted();
     void gpuMeshReady(const strata::render::GpuMeshStats& stats);
     void cameraChanged(const strata::CameraSettings& camera);
+    void materialCameraChanged(const strata::CameraSettings& camera);
+    void lightChanged(const strata::LightSettings& light);
+    void wipeMoved(float position);
     void glFailed(const QString& message);
     // The colour config or the project's display/view could not be used (a fallback is shown); an empty
     // message when that is over.
@@ -81,8 +95,18 @@ private:
     void releaseGl();
     void stepGpuMesher();
     void changeCamera(const CameraSettings& c);
+    // The drawn view's camera: the terrain's or the material view's.
+    CameraSettings& activeCamera();
+    bool nearWipeLine(QPointF position) const;
+
+    enum class Drag { None, Camera, Light, Wipe };
 
     std::unique_ptr<render::TerrainRenderer> renderer_;
+    std::unique_ptr<render::MaterialRenderer> materials_;
+    ViewMode mode_ = ViewMode::Terrain;
+    render::MaterialFrame materialFrame_; // everything but the size
+    std::vector<render::ProjectionImages> materialImages_;
+    bool materialImagesDirty_ = false;
     std::unique_ptr<render::GpuTerrainMesher> gpu_;
     QTimer* gpuTimer_ = nullptr;
     bool mesherDecided_ = false;
@@ -100,7 +124,7 @@ private:
     ColourSettings colour_;
     glm::vec3 boundsLo_{-1.0f}, boundsHi_{1.0f};
     QPoint lastMouse_;
-    bool dragging_ = false;
+    Drag drag_ = Drag::None;
 };
 
 } // namespace strata::ui

@@ -6,6 +6,7 @@
 #include "TerrainBuilder.h"
 #include "TerrainViewport.h"
 
+#include <QAction>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QImage>
@@ -215,6 +216,93 @@ private Q_SLOTS:
         QVERIFY(w.textureStatus().contains(QLatin1String("texture set \"sand\"")));
         QVERIFY(w.textureStatus().contains(QLatin1String("no/such/sand.png: file not found")));
         QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 30000);
+    }
+
+    // The material view: panes with their own camera, the shared sun swept by right-drag, presets from the
+    // View menu, the A/B wipe's line dragged with the mouse.
+    void theMaterialViewComparesPanesAndTheWipeLineDrags()
+    {
+        MainWindow w;
+        w.resize(900, 600);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json")));
+        QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000);
+        auto* v = w.viewport();
+        auto action = [&](const char* name) {
+            auto* a = w.findChild<QAction*>(QLatin1String(name));
+            if (!a) qFatal("no action %s", name);
+            return a;
+        };
+        action("actionMaterialView")->trigger();
+        QCOMPARE(w.project().view.mode, strata::ViewMode::Materials);
+        QCOMPARE(v->viewMode(), strata::ViewMode::Materials);
+        QTRY_VERIFY(v->glError().isEmpty());
+        // Four panes two by two; the centre of the top-left pane shows the brick plane (reddish), not the
+        // grey backdrop, and its label box sits in its top-left corner.
+        QImage frame = v->grabFramebuffer();
+        const QColor brick = frame.pixelColor(frame.width() / 4, frame.height() / 4 + 10);
+        QVERIFY2(brick.red() > brick.blue() + 40,
+                 qPrintable(QStringLiteral("pane 1 centre %1").arg(brick.name())));
+        const QColor backdrop = frame.pixelColor(frame.width() / 4, frame.height() / 2 - 6);
+        QVERIFY2(qAbs(backdrop.red() - backdrop.blue()) < 12, qPrintable(backdrop.name()));
+
+        // Orbiting moves the material camera only; the terrain keeps its own.
+        const strata::CameraSettings terrainCamera = w.project().camera;
+        const float yaw = w.project().materials.camera.yaw;
+        const QPoint c(v->width() / 4, v->height() / 4);
+        QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, c);
+        QMouseEvent orbit(QEvent::MouseMove, QPointF(c + QPoint(40, 0)),
+                          v->mapToGlobal(QPointF(c + QPoint(40, 0))), Qt::NoButton, Qt::LeftButton,
+                          Qt::NoModifier);
+        QApplication::sendEvent(v, &orbit);
+        QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, c + QPoint(40, 0));
+        QVERIFY(w.project().materials.camera.yaw != yaw);
+        QCOMPARE(w.project().camera, terrainCamera);
+
+        // Right-drag sweeps the sun: azimuth across, elevation up and down.
+        const strata::LightSettings light = w.project().light;
+        QTest::mousePress(v, Qt::RightButton, Qt::NoModifier, c);
+        QMouseEvent sweep(QEvent::MouseMove, QPointF(c + QPoint(60, 20)),
+                          v->mapToGlobal(QPointF(c + QPoint(60, 20))), Qt::NoButton, Qt::RightButton,
+                          Qt::NoModifier);
+        QApplication::sendEvent(v, &sweep);
+        QTest::mouseRelease(v, Qt::RightButton, Qt::NoModifier, c + QPoint(60, 20));
+        QCOMPARE(w.project().light.azimuth, light.azimuth + 30.0f);
+        QCOMPARE(w.project().light.elevation, light.elevation - 10.0f);
+        const QImage relit = v->grabFramebuffer();
+        QVERIFY2(relit != frame, "the sun moved, the panes must be lit differently");
+
+        // The seed's figure 8 in one click: two panes, the same technique, the height factors apart.
+        action("actionMaterialPreset_figure8")->trigger();
+        QCOMPARE(w.project().materials.panes.size(), size_t(2));
+        QVERIFY(w.project().materials.panes[1].heightFactor >
+                10 * w.project().materials.panes[0].heightFactor);
+
+        // The A/B wipe: its line is drawn where wipePosition says, and dragging it moves it.
+        QAction* wipe = action("actionWipe");
+        QVERIFY(wipe->isEnabled());
+        wipe->trigger();
+        QVERIFY(w.project().materials.wipe);
+        frame = v->grabFramebuffer();
+        const int lineX = int(0.5 * frame.width());
+        QVERIFY2(frame.pixelColor(lineX, 10).lightness() > 200,
+                 qPrintable(frame.pixelColor(lineX, 10).name()));
+        const QPoint onLine(v->width() / 2, v->height() / 2);
+        const QPoint target(v->width() / 4, v->height() / 2);
+        QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, onLine);
+        QMouseEvent drag(QEvent::MouseMove, QPointF(target), v->mapToGlobal(QPointF(target)), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(v, &drag);
+        QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, target);
+        QVERIFY2(qAbs(w.project().materials.wipePosition - 0.25f) < 0.01f,
+                 qPrintable(QString::number(w.project().materials.wipePosition)));
+        frame = v->grabFramebuffer();
+        QVERIFY(frame.pixelColor(frame.width() / 4, 10).lightness() > 200);
+
+        // Terrain goes back to the terrain view.
+        action("actionTerrainView")->trigger();
+        QCOMPARE(v->viewMode(), strata::ViewMode::Terrain);
     }
 
     void opensTheBundledDefaultFromResources()

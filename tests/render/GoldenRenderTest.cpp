@@ -143,7 +143,8 @@ std::string renderMaterials(const std::function<void(Project&)>& edit, int w, in
     unsetenv("DISPLAY");
     render::HeadlessGlContext gl;
     if (!gl.create()) return gl.error();
-    const ProjectLoad r = loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json"));
+    const ProjectLoad r =
+        loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json"));
     if (!r.ok()) return "project did not load";
     Project p = *r.project;
     edit(p);
@@ -189,17 +190,18 @@ TEST(GoldenMaterials, EveryTechniqueOnThePlane)
 
 TEST(GoldenMaterials, ShapesCarryTheirTangentFrames)
 {
-    EXPECT_EQ(renderMaterials([](Project& p) { p.materials = *applyMaterialPreset("shapes", p.materials); }, 480,
-                              270, "materials-shapes"),
+    EXPECT_EQ(renderMaterials([](Project& p) { p.materials = *applyMaterialPreset("shapes", p.materials); },
+                              480, 270, "materials-shapes"),
               "");
 }
 
 TEST(GoldenMaterials, TheSeedsFigures7And8AndTheWipe)
 {
     for (const char* preset : {"figure7", "figure8", "wipe"})
-        EXPECT_EQ(renderMaterials([preset](Project& p) { p.materials = *applyMaterialPreset(preset, p.materials); },
-                                  480, 270, std::string("materials-") + preset),
-                  "")
+        EXPECT_EQ(
+            renderMaterials([preset](Project& p) { p.materials = *applyMaterialPreset(preset, p.materials); },
+                            480, 270, std::string("materials-") + preset),
+            "")
             << preset;
 }
 
