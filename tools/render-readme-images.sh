@@ -27,3 +27,14 @@ fig11=(--set grid.voxelsPerBlock=10 --set material.technique=colour --set camera
 "$strata" render resources/projects/sphere.strata.json -o "$out/figure11b.png" --size 240x180 "${fig11[@]}" \
   --set mesh.interpolation=midpoint
 "$strata" render resources/projects/sphere.strata.json -o "$out/figure11c.png" --size 240x180 "${fig11[@]}"
+# The material view: four techniques side by side, the seed's figures 7 and 8, the shapes, the A/B wipe.
+"$strata" render resources/projects/cascades.strata.json -o "$out/materials-techniques.png" --size 960x540 \
+  --view materials
+for preset in figure7 figure8; do
+  "$strata" render resources/projects/cascades.strata.json -o "$out/materials-$preset.png" --size 800x340 \
+    --materials-preset "$preset" --set materials.camera.distance=3.4
+done
+"$strata" render resources/projects/cascades.strata.json -o "$out/materials-shapes.png" --size 960x300 \
+  --materials-preset shapes --set materials.camera.distance=3.2
+"$strata" render resources/projects/cascades.strata.json -o "$out/materials-wipe.png" --size 800x450 \
+  --materials-preset wipe --set materials.camera.distance=2.6 --set materials.wipePosition=0.45

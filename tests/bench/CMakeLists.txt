@@ -15,6 +15,7 @@ if(VTK_FOUND)
 endif()
 
 # GPU marching cubes and the terrain frame, headless (EGL). A binary of its own: `make bench` runs both.
-add_executable(strata_gpu_bench GpuTerrainBench.cpp)
-target_link_libraries(strata_gpu_bench PRIVATE strata_render benchmark::benchmark benchmark::benchmark_main)
+# The material view's frame per technique is in it too.
+add_executable(strata_gpu_bench GpuTerrainBench.cpp MaterialBench.cpp)
+target_link_libraries(strata_gpu_bench PRIVATE strata_image benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(strata_gpu_bench PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

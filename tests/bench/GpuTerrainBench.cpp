@@ -3,7 +3,7 @@
 // back; frames end with glFinish), so wall time is GPU time plus submission.
 
 #include "GpuTerrainMesher.h"
-#include "HeadlessGlContext.h"
+#include "BenchGl.h"
 #include "OffscreenRender.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
@@ -17,20 +17,7 @@
 namespace strata {
 namespace {
 
-render::HeadlessGlContext& context()
-{
-    static render::HeadlessGlContext* gl = [] {
-        unsetenv("DISPLAY");
-        auto* c = new render::HeadlessGlContext;
-        if (!c->create()) {
-            std::fprintf(stderr, "GPU benchmarks: %s\n", c->error().c_str());
-            std::exit(1);
-        }
-        std::fprintf(stderr, "GPU benchmarks on %s\n", c->description().c_str());
-        return c;
-    }();
-    return *gl;
-}
+using bench::context;
 
 Project defaultProject()
 {
@@ -97,21 +84,13 @@ void TerrainFrame(benchmark::State& state)
     renderer.setGpuMesher(&gpu);
     renderer.setColourConfig(render::ColourConfig::bundled());
     const int w = int(state.range(0)), h = int(state.range(1));
-    GLuint fbo = 0, tex = 0;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, w, h);
-    glGenFramebuffers(1, &fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
+    const bench::DisplayTarget target(w, h);
     const render::PreviewFrame f = render::terrainFrame(p, w, h);
     for (auto _ : state) {
         renderer.renderScene(f);
-        renderer.present(fbo, p.colour);
+        renderer.present(target.framebuffer, p.colour);
         glFinish();
     }
-    glDeleteFramebuffers(1, &fbo);
-    glDeleteTextures(1, &tex);
     renderer.release();
     gpu.release();
 }
