@@ -77,6 +77,7 @@ QString paramReferenceMarkdown()
     s += listHeading(kOctaveList) + table(octaveFields(), false);
     s += listHeading(kTextureSetList) + table(textureSetFields(), false);
     s += listHeading(kMaterialPaneList) + table(materialPaneFields(), false);
+    s += listHeading(kBookmarkList) + table(bookmarkFields(), false);
     return s;
 }
 

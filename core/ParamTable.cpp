@@ -258,6 +258,23 @@ std::span<const TextureSetField> textureSetFields()
     return table;
 }
 
+std::span<const BookmarkField> bookmarkFields()
+{
+    static const BookmarkField table[] = {
+        STRATA_TEXT(CameraBookmark, String, "name", name, "", "what the View menu calls it"),
+        STRATA_ENUM(CameraBookmark, "view", view, ViewMode, kViewModeNames, "terrain", kAll,
+                    "the view whose camera it is: terrain or materials"),
+        STRATA_VEC3(CameraBookmark, "target", camera.target, 0, 0, 0, -1e4, 1e4, 0.01, kAll, "orbit target"),
+        STRATA_FLOAT(CameraBookmark, "yaw", camera.yaw, 35, -360, 360, -180, 180, 1, kAll, "degrees about +y"),
+        STRATA_FLOAT(CameraBookmark, "pitch", camera.pitch, 15, -89.9, 89.9, -89, 89, 1, kAll,
+                     "degrees above the horizon"),
+        STRATA_FLOAT(CameraBookmark, "distance", camera.distance, 11, 0.01, 1e4, 0.5, 50, 0.1, kAll,
+                     "from the target"),
+        STRATA_FLOAT(CameraBookmark, "fovY", camera.fovY, 45, 5, 120, 10, 100, 1, kAll, "vertical field of view"),
+    };
+    return table;
+}
+
 std::span<const MaterialPaneField> materialPaneFields()
 {
     static const MaterialPaneField table[] = {

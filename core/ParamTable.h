@@ -51,12 +51,14 @@ using PillarField = FieldDef<Pillar>;
 using OctaveField = FieldDef<NoiseOctave>;
 using TextureSetField = FieldDef<TextureSet>;
 using MaterialPaneField = FieldDef<MaterialPane>;
+using BookmarkField = FieldDef<CameraBookmark>;
 
 std::span<const ProjectParam> projectParams();
 std::span<const PillarField> pillarFields();
 std::span<const OctaveField> octaveFields();
 std::span<const TextureSetField> textureSetFields();
 std::span<const MaterialPaneField> materialPaneFields();
+std::span<const BookmarkField> bookmarkFields();
 
 // The lists of the project, each with its JSON key, its element table and the most elements it may hold.
 struct ListDef {
@@ -69,6 +71,7 @@ constexpr ListDef kOctaveList{"density.octaves", "noise octaves: domain warp or 
                               16};
 constexpr ListDef kTextureSetList{"textureSets", "texture sets (images for triplanar and materials)", 64};
 
+constexpr ListDef kBookmarkList{"view.bookmarks", "saved cameras, by name (View > Bookmarks)", 64};
 constexpr ListDef kMaterialPaneList{"materials.panes", "material preview panes, left to right (1 to 4)", 4};
 
 const ProjectParam* findProjectParam(std::string_view key);

@@ -173,7 +173,8 @@ QJsonObject unknownPart(QJsonObject root)
     root.remove(QStringLiteral("format"));
     root.remove(QStringLiteral("version"));
     for (const auto& p : projectParams()) json::remove(root, *json::splitPath(toQString(p.key)));
-    for (const ListDef* l : {&kPillarList, &kOctaveList, &kTextureSetList, &kMaterialPaneList})
+    for (const ListDef* l :
+         {&kPillarList, &kOctaveList, &kTextureSetList, &kMaterialPaneList, &kBookmarkList})
         json::remove(root, *json::splitPath(toQString(l->key)));
     return root;
 }
@@ -245,6 +246,7 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
     p.textureSets.clear();
     r.list(root, kTextureSetList, textureSetFields(), p.textureSets);
     r.list(root, kMaterialPaneList, materialPaneFields(), p.materials.panes);
+    r.list(root, kBookmarkList, bookmarkFields(), p.view.bookmarks);
     p.unknownKeys = unknownPart(root);
     collectUnknown(p.unknownKeys, QString(), result.warnings);
 

@@ -105,9 +105,19 @@ struct CameraSettings {
 enum class ViewMode : int { Terrain = 0, Materials = 1 };
 enum class DebugView : int { Shaded = 0, Normals = 1, AmbientOcclusion = 2, TriplanarWeights = 3 };
 
+// A camera the user saved by name (View > Bookmarks), for the view it was taken in.
+struct CameraBookmark {
+    QString name{};
+    ViewMode view{};
+    CameraSettings camera;
+    QJsonObject extra; // keys this version does not know, kept on save
+    bool operator==(const CameraBookmark&) const = default;
+};
+
 struct ViewSettings {
     ViewMode mode{};
     DebugView debug{};
+    std::vector<CameraBookmark> bookmarks;
     bool operator==(const ViewSettings&) const = default;
 };
 
@@ -122,14 +132,14 @@ struct MaterialPane {
     float heightFactor{};
     int minLayers{};
     int maxLayers{};
-    float tiling{}; // texture repeats across the shape's texture space
+    float tiling{};    // texture repeats across the shape's texture space
     QJsonObject extra; // keys this version does not know, kept on save
     bool operator==(const MaterialPane&) const = default;
 };
 
 struct MaterialViewSettings {
     CameraSettings camera;
-    bool wipe{};         // an A/B wipe between panes 1 and 2 instead of panes side by side
+    bool wipe{};          // an A/B wipe between panes 1 and 2 instead of panes side by side
     float wipePosition{}; // the split line, 0 (left edge) .. 1 (right edge)
     std::vector<MaterialPane> panes;
     bool operator==(const MaterialViewSettings&) const = default;

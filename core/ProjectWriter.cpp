@@ -86,6 +86,8 @@ QJsonObject projectToJson(const Project& p, const QString& baseDir)
               listToJson(p.textureSets, textureSetFields(), base));
     json::set(root, *json::splitPath(toQString(kMaterialPaneList.key)),
               listToJson(p.materials.panes, materialPaneFields(), base));
+    json::set(root, *json::splitPath(toQString(kBookmarkList.key)),
+              listToJson(p.view.bookmarks, bookmarkFields(), base));
     return root;
 }
 
@@ -140,6 +142,7 @@ std::optional<ParamType> elementFieldType(const ListDef& list, const QString& fi
     if (&list == &kPillarList) return fieldType(pillarFields(), field);
     if (&list == &kOctaveList) return fieldType(octaveFields(), field);
     if (&list == &kMaterialPaneList) return fieldType(materialPaneFields(), field);
+    if (&list == &kBookmarkList) return fieldType(bookmarkFields(), field);
     return fieldType(textureSetFields(), field);
 }
 
@@ -185,7 +188,8 @@ std::optional<QString> applyOverride(QJsonObject& root, const QString& assignmen
     std::optional<ParamType> type;
     if (const ProjectParam* p = findProjectParam(key.toStdString())) type = p->type;
     // A list element's field: "<list>[i].<field>".
-    for (const ListDef* list : {&kPillarList, &kOctaveList, &kTextureSetList, &kMaterialPaneList}) {
+    for (const ListDef* list :
+         {&kPillarList, &kOctaveList, &kTextureSetList, &kMaterialPaneList, &kBookmarkList}) {
         if (type || !key.startsWith(toQString(list->key) + QLatin1Char('[')) || steps->size() < 2) continue;
         type = elementFieldType(*list, steps->last());
         if (!type)

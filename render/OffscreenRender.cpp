@@ -40,7 +40,7 @@ void place(const std::vector<uint16_t>& tile, int tw, int th, int tx, int ty, in
 // MaterialRenderer: renderScene(frame with tile), readScene, present), `frameOf(tile)` giving each frame.
 template <class Renderer, class FrameOf>
 std::string renderTiles(Renderer& renderer, FrameOf frameOf, const ColourSettings& colour, int width,
-                        int height, int maxTile, RenderedImage& out)
+                        int height, int maxTile, RenderedImage& out, const RenderProgress& progress)
 {
     GLint maxRenderbuffer = 0, maxViewport[2] = {0, 0};
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
@@ -66,6 +66,8 @@ std::string renderTiles(Renderer& renderer, FrameOf frameOf, const ColourSetting
             glPixelStorei(GL_PACK_ALIGNMENT, 1);
             glReadPixels(0, 0, tw, th, GL_RGBA, GL_UNSIGNED_SHORT, tilePixels.data());
             place(tilePixels, tw, th, tx, ty, width, height, out.display);
+            const double done = (double(ty) * width + double(tx + tw) * th) / (double(width) * height);
+            if (progress && !progress(done)) return kRenderCancelled;
         }
     }
     if (const GLenum e = glGetError(); e != GL_NO_ERROR)
@@ -86,7 +88,7 @@ std::string checkSize(int width, int height)
 
 std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
                         RenderedImage& out, int maxTile, std::shared_ptr<const ColourConfig> colour,
-                        std::string* warning)
+                        std::string* warning, const RenderProgress& progress)
 {
     if (std::string e = checkSize(width, height); !e.empty()) return e;
     TerrainRenderer renderer;
@@ -103,7 +105,7 @@ std::string renderImage(const Project& project, const TerrainSource& source, int
             f.tile = tile;
             return f;
         },
-        project.colour, width, height, maxTile, out);
+        project.colour, width, height, maxTile, out, progress);
     if (warning) *warning = renderer.colourError();
     renderer.release();
     return error;
@@ -111,7 +113,8 @@ std::string renderImage(const Project& project, const TerrainSource& source, int
 
 std::string renderMaterialImage(const Project& project, const std::vector<ProjectionImages>& paneImages,
                                 int width, int height, RenderedImage& out, int maxTile,
-                                std::shared_ptr<const ColourConfig> colour, std::string* warning)
+                                std::shared_ptr<const ColourConfig> colour, std::string* warning,
+                                const RenderProgress& progress)
 {
     if (std::string e = checkSize(width, height); !e.empty()) return e;
     MaterialRenderer renderer;
@@ -126,7 +129,7 @@ std::string renderMaterialImage(const Project& project, const std::vector<Projec
             f.tile = tile;
             return f;
         },
-        project.colour, width, height, maxTile, out);
+        project.colour, width, height, maxTile, out, progress);
     if (warning) *warning = renderer.colourError();
     renderer.release();
     return error;

@@ -9,10 +9,16 @@
 #include "RenderedImage.h"
 #include "TerrainRenderer.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace strata::render {
+
+// Called after each tile with the fraction done; returning false cancels the render, which then returns
+// kRenderCancelled.
+using RenderProgress = std::function<bool(double fraction)>;
+inline constexpr const char* kRenderCancelled = "cancelled";
 
 // What to draw: the GPU mesher's mesh when given, the CPU mesh otherwise, with the projections' images.
 struct TerrainSource {
@@ -25,12 +31,13 @@ struct TerrainSource {
 // (nullptr: the built-in sRGB curve); a project display/view the config lacks is reported in `warning`.
 std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
                         RenderedImage& out, int maxTile = 4096,
-                        std::shared_ptr<const ColourConfig> colour = nullptr, std::string* warning = nullptr);
+                        std::shared_ptr<const ColourConfig> colour = nullptr, std::string* warning = nullptr,
+                        const RenderProgress& progress = {});
 // The material view (materials.panes, their camera and the wipe) with each pane's images.
 std::string renderMaterialImage(const Project& project, const std::vector<ProjectionImages>& paneImages,
                                 int width, int height, RenderedImage& out, int maxTile = 4096,
                                 std::shared_ptr<const ColourConfig> colour = nullptr,
-                                std::string* warning = nullptr);
+                                std::string* warning = nullptr, const RenderProgress& progress = {});
 // The same for a CPU mesh without textures.
 std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
                         int maxTile = 4096, std::shared_ptr<const ColourConfig> colour = nullptr,

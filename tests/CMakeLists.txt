@@ -80,13 +80,21 @@ target_compile_definitions(strata_gui_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT
   STRATA_BINARY="$<TARGET_FILE:strata>")
 add_dependencies(strata_gui_tests strata)
 add_test(NAME gui.MainWindow
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:strata_gui_tests>)
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:strata_gui_tests>)
 # Leak checking off under asan as for the other GL tests (libdbus leaks too).
 set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")
+# The editor's flows: docks, undo, files, autosave and recovery, export, settings.
+add_executable(strata_editor_tests gui/EditorTest.cpp)
+target_link_libraries(strata_editor_tests PRIVATE strata_ui Qt6::Test)
+target_compile_definitions(strata_editor_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME gui.Editor
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:strata_editor_tests>)
+set_tests_properties(gui.Editor PROPERTIES TIMEOUT 400
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")
 # The same window on a context too old for the renderers: a clear message, no crash.
 add_test(NAME gui.OpenGLTooOld
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:strata_gui_tests> anOldOpenGLIsNamedInsteadOfCrashing)
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:strata_gui_tests> anOldOpenGLIsNamedInsteadOfCrashing)
 set_tests_properties(gui.OpenGLTooOld PROPERTIES TIMEOUT 120
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0;MESA_GL_VERSION_OVERRIDE=3.3")
 

@@ -1,7 +1,24 @@
-# strata_ui: the main window, the viewport widget, (later) docks, undo commands, settings and dialogs.
+# strata_ui: the main window, the viewport widget, docks, the undoable document, settings and dialogs.
 # Wires widgets to the project model and the renderers; holds no rendering or density math.
 add_library(strata_ui STATIC
+  DensityDock.cpp
+  ExportDialog.cpp
+  LightingDock.cpp
+  ListEditorButtons.cpp
   MainWindow.cpp
+  MaterialDock.cpp
+  OctavesDock.cpp
+  ParamEditor.cpp
+  ParamPanel.cpp
+  PillarTopView.cpp
+  PillarsDock.cpp
+  ProjectDocument.cpp
+  RecoveryStore.cpp
+  ScreenshotExport.cpp
+  SpectrumPlot.cpp
+  SunDirectionWidget.cpp
+  TextureSlotWidget.cpp
+  TexturesDock.cpp
   StudioApp.cpp
   TerrainRebuilder.cpp
   TextureLoader.cpp

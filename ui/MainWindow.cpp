@@ -1,8 +1,17 @@
 #include "MainWindow.h"
 
+#include "DensityDock.h"
+#include "ExportDialog.h"
+#include "LightingDock.h"
+#include "MaterialDock.h"
+#include "OctavesDock.h"
+#include "PillarsDock.h"
+#include "RecoveryStore.h"
+#include "ScreenshotExport.h"
 #include "TerrainRebuilder.h"
 #include "TerrainViewport.h"
 #include "TextureLoader.h"
+#include "TexturesDock.h"
 #include "TriplanarImages.h"
 
 #include "ImageFile.h"
@@ -12,41 +21,95 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLocale>
 #include <QMenuBar>
-#include <QMessageBox>
+#include <QMimeData>
 #include <QProgressBar>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
+#include <QTimer>
+#include <QUndoView>
 
 namespace strata::ui {
+namespace {
 
-MainWindow::MainWindow(QWidget* parent)
+constexpr int kMaxRecent = 10;
+// Autosave every two minutes of modified work; $STRATA_AUTOSAVE_SECONDS changes it (tests, slow disks).
+int autosaveMs()
+{
+    bool ok = false;
+    const int s = qEnvironmentVariableIntValue("STRATA_AUTOSAVE_SECONDS", &ok);
+    return (ok && s > 0 ? s : 120) * 1000;
+}
+
+bool dialogsAllowed()
+{
+    return !qEnvironmentVariableIsSet("STRATA_NO_DIALOGS");
+}
+
+// Bundled projects live in the binary's resources: they open, but saving them needs a real file.
+bool isWritablePath(const QString& path)
+{
+    return !path.isEmpty() && !path.startsWith(QLatin1Char(':'));
+}
+
+bool isOpenableFile(const QString& path)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == QLatin1String("json") || suffix == QLatin1String("png") ||
+           suffix == QLatin1String("exr");
+}
+
+// What the viewport must redo when the project changes: each field belongs to one reaction.
+bool meshInputsDiffer(const Project& a, const Project& b)
+{
+    return !(a.density == b.density) || !(a.grid == b.grid) || a.mesh.interpolation != b.mesh.interpolation ||
+           !(a.ao == b.ao);
+}
+
+bool setNamesDiffer(const Project& a, const Project& b)
+{
+    if (!(a.triplanar == b.triplanar) || a.materials.panes.size() != b.materials.panes.size()) return true;
+    for (size_t i = 0; i < a.materials.panes.size(); ++i)
+        if (a.materials.panes[i].textureSet != b.materials.panes[i].textureSet) return true;
+    return false;
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
     : QMainWindow(parent)
+    , doc_(new ProjectDocument(this))
+    , recovery_(recovery ? std::move(recovery) : std::make_shared<RecoveryStore>())
 {
     setObjectName(QStringLiteral("StrataMainWindow"));
+    setAcceptDrops(true);
+    setDockNestingEnabled(true);
     viewport_ = new TerrainViewport(this);
     setCentralWidget(viewport_);
     rebuilder_ = new TerrainRebuilder(this);
-    // One colour config for the viewport's final pass and the textures' conversion.
+    // One colour config for the viewport's final pass, the textures' conversion and exports.
     std::string colourWarning;
-    const auto colour = render::ColourConfig::load(colourWarning);
-    viewport_->setColourConfig(colour);
-    textureCache_ = std::make_shared<render::TextureCache>(colour);
+    colourConfig_ = render::ColourConfig::load(colourWarning);
+    viewport_->setColourConfig(colourConfig_);
+    textureCache_ = std::make_shared<render::TextureCache>(colourConfig_);
     textures_ = new TextureLoader(textureCache_, this);
+    exporter_ = new ScreenshotExport(textureCache_, colourConfig_, this);
     connect(textures_, &TextureLoader::finished, this, [this](int loaded, const QStringList& warnings) {
-        // The loader filled the cache and reported its files: picking the projections' images from it
-        // reads no file and has nothing new to say.
-        QStringList reported;
-        viewport_->setTextures(render::loadTriplanarImages(project_, *textureCache_, reported));
-        viewport_->setMaterialImages(render::loadMaterialImages(project_, *textureCache_, reported));
+        reloadProjectImages();
         textureStatus_ = warnings.isEmpty()
                              ? tr("%n texture image(s) loaded", nullptr, loaded)
                              : tr("%n texture image(s) loaded; shown as a checker: %1", nullptr, loaded)
                                    .arg(warnings.join(QStringLiteral("; ")));
         if (!warnings.isEmpty()) notify(textureStatus_);
+        texturesDock_->texturesLoaded();
     });
 
     meshLabel_ = new QLabel(tr("No project"), this);
@@ -65,6 +128,15 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addPermanentWidget(busy_);
     statusBar()->addPermanentWidget(mesherLabel_);
 
+    // The viewport's overlay: frame time, mesher, triangles, last rebuild.
+    overlay_ = new QLabel(viewport_);
+    overlay_->setObjectName(QStringLiteral("viewportOverlay"));
+    overlay_->setStyleSheet(QStringLiteral(
+        "background: rgba(0, 0, 0, 140); color: white; padding: 3px 6px; font-family: monospace"));
+    overlay_->move(8, 8);
+    overlay_->setAttribute(Qt::WA_TransparentForMouseEvents);
+    connect(viewport_, &TerrainViewport::frameDrawn, this, [this] { updateOverlay(); });
+
     connect(rebuilder_, &TerrainRebuilder::started, this, [this] { busy_->setVisible(true); });
     connect(rebuilder_, &TerrainRebuilder::meshReady, this,
             [this](std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats) {
@@ -76,12 +148,17 @@ MainWindow::MainWindow(QWidget* parent)
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
     connect(viewport_, &TerrainViewport::cpuMeshNeeded, rebuilder_, &TerrainRebuilder::request);
     connect(viewport_, &TerrainViewport::mesherChosen, this, [this](bool gpu, const QString& reason) {
-        mesherLabel_->setText(gpu ? tr("GPU mesher") : tr("CPU mesher"));
+        mesherName_ = gpu ? tr("GPU mesher") : tr("CPU mesher");
+        mesherLabel_->setText(mesherName_);
         mesherLabel_->setToolTip(reason);
     });
     connect(viewport_, &TerrainViewport::gpuMeshStarted, this, [this] { busy_->setVisible(true); });
     connect(viewport_, &TerrainViewport::gpuMeshReady, this, [this](const render::GpuMeshStats& s) {
         busy_->setVisible(false);
+        ++meshesShown_;
+        triangles_ = s.triangles;
+        lastRebuild_ = tr("%1 ms").arg(s.lastRebuildMs, 0, 'f', 0);
+        lastMesh_.reset(); // the GPU's mesh stays on the GPU: exports mesh again
         if (!glFailure_.isEmpty()) return;
         const QLocale locale;
         meshLabel_->setText(
@@ -100,36 +177,135 @@ MainWindow::MainWindow(QWidget* parent)
             notify(tr("Colour: %1").arg(message));
         }
     });
-    connect(viewport_, &TerrainViewport::cameraChanged, this,
-            [this](const CameraSettings& c) { project_.camera = c; });
-    connect(viewport_, &TerrainViewport::materialCameraChanged, this,
-            [this](const CameraSettings& c) { project_.materials.camera = c; });
-    connect(viewport_, &TerrainViewport::lightChanged, this,
-            [this](const LightSettings& l) { project_.light = l; });
-    connect(viewport_, &TerrainViewport::wipeMoved, this,
-            [this](float x) { project_.materials.wipePosition = x; });
+    // The viewport's interactions: the cameras are the view (no undo), the sun and the wipe are edits.
+    connect(viewport_, &TerrainViewport::cameraChanged, doc_, &ProjectDocument::setCamera);
+    connect(viewport_, &TerrainViewport::materialCameraChanged, doc_, &ProjectDocument::setMaterialCamera);
+    connect(viewport_, &TerrainViewport::dragStarted, doc_, &ProjectDocument::beginGesture);
+    connect(viewport_, &TerrainViewport::dragFinished, doc_, &ProjectDocument::endGesture);
+    connect(viewport_, &TerrainViewport::lightChanged, this, [this](const LightSettings& l) {
+        doc_->edit(
+            tr("Move the sun"), [&](Project& p) { p.light = l; }, QStringLiteral("light.direction"));
+    });
+    connect(viewport_, &TerrainViewport::wipeMoved, this, [this](float x) {
+        doc_->edit(
+            tr("Move the wipe line"), [&](Project& p) { p.materials.wipePosition = x; },
+            QStringLiteral("materials.wipePosition"));
+    });
+
+    connect(doc_, &ProjectDocument::changed, this, &MainWindow::onProjectChanged);
+    connect(doc_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &ProjectDocument::pathChanged, this, &MainWindow::updateTitle);
+    connect(doc_, &ProjectDocument::editRefused, this,
+            [this](const QString& why) { notify(tr("Not changed: %1").arg(why)); });
+
+    createDocks();
     createMenus();
-    setWindowTitle(tr("Strata"));
+    restoreSettings();
+
+    recoveryLocked_ = recovery_->lock();
+    autosave_ = new QTimer(this);
+    autosave_->setInterval(autosaveMs());
+    connect(autosave_, &QTimer::timeout, this, &MainWindow::autosaveNow);
+    if (recoveryLocked_) autosave_->start();
+
+    updateTitle();
     if (!colourWarning.empty()) configNotice_ = tr("Colour: %1").arg(QString::fromStdString(colourWarning));
+    if (!recoveryLocked_) configNotice_ = tr("Another Strata is running: this window does not autosave.");
     notify(configNotice_);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // A clean exit leaves no recovery file (work not saved was refused or discarded in closeEvent).
+    if (recoveryLocked_) recovery_->close();
+}
+
+void MainWindow::createDocks()
+{
+    density_ = new DensityDock(doc_, this);
+    pillars_ = new PillarsDock(doc_, this);
+    octaves_ = new OctavesDock(doc_, this);
+    material_ = new MaterialDock(doc_, this);
+    texturesDock_ = new TexturesDock(doc_, textureCache_, this);
+    lighting_ = new LightingDock(doc_, colourConfig_, this);
+    auto* history = new QDockWidget(tr("Undo History"), this);
+    history->setObjectName(QStringLiteral("dockUndoHistory"));
+    auto* undoView = new QUndoView(doc_->undoStack(), history);
+    undoView->setEmptyLabel(tr("<opened>"));
+    history->setWidget(undoView);
+    addDockWidget(Qt::LeftDockWidgetArea, density_);
+    addDockWidget(Qt::LeftDockWidgetArea, pillars_);
+    tabifyDockWidget(pillars_, octaves_);
+    addDockWidget(Qt::RightDockWidgetArea, material_);
+    tabifyDockWidget(material_, texturesDock_);
+    addDockWidget(Qt::RightDockWidgetArea, lighting_);
+    tabifyDockWidget(lighting_, history);
+    pillars_->raise();
+    material_->raise();
+    lighting_->raise();
+    connect(material_, &MaterialDock::presetChosen, this, &MainWindow::applyMaterialPreset);
+}
 
 void MainWindow::createMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    QMenu* fresh = file->addMenu(tr("&New"));
+    fresh->setObjectName(QStringLiteral("menuNew"));
+    for (const char* preset : {"cascades", "sphere", "torus", "terrain"}) {
+        QAction* a = fresh->addAction(tr("From the %1 preset").arg(QLatin1String(preset)));
+        a->setObjectName(QStringLiteral("actionNew_") + QLatin1String(preset));
+        if (QLatin1String(preset) == QLatin1String("cascades")) a->setShortcut(QKeySequence::New);
+        const QString path = QStringLiteral(":/projects/%1.strata.json").arg(QLatin1String(preset));
+        connect(a, &QAction::triggered, this, [this, path] {
+            if (maybeSave()) newProject(path);
+        });
+    }
     QAction* open = file->addAction(tr("&Open..."), this, [this] {
-        const QString dir = path_.startsWith(QLatin1Char(':')) ? QString() : QFileInfo(path_).absolutePath();
+        if (!maybeSave()) return;
         const QString p = QFileDialog::getOpenFileName(
-            this, tr("Open Project"), dir,
+            this, tr("Open Project"), lastDirectory(),
             tr("Strata projects (*.json);;Images exported by Strata (*.png *.exr);;All files (*)"));
         if (!p.isEmpty()) openProject(p);
     });
     open->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    recentMenu_->setObjectName(QStringLiteral("menuRecent"));
+    connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+    rebuildRecentMenu();
+    file->addSeparator();
+    QAction* save = file->addAction(tr("&Save"), this, [this] { this->save(); });
+    save->setObjectName(QStringLiteral("actionSave"));
+    save->setShortcut(QKeySequence::Save);
+    QAction* saveAs = file->addAction(tr("Save &As..."), this, [this] {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Save Project As"), lastDirectory(),
+                                                       tr("Strata projects (*.strata.json)"));
+        if (!p.isEmpty()) this->saveAs(p);
+    });
+    saveAs->setShortcut(QKeySequence::SaveAs);
+    QAction* revert = file->addAction(tr("Re&vert"), this, [this] {
+        if (!isWritablePath(doc_->path()) || !doc_->isModified()) return;
+        if (savePrompt_ && savePrompt_(tr("Discard every change since the last save?")) != QMessageBox::Yes)
+            return;
+        openProject(doc_->path());
+    });
+    revert->setObjectName(QStringLiteral("actionRevert"));
+    file->addSeparator();
+    QAction* exportShot = file->addAction(tr("&Export Screenshot..."), this, [this] { openExportDialog(); });
+    exportShot->setObjectName(QStringLiteral("actionExportScreenshot"));
+    exportShot->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
     quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("actionUndo"));
+    undo->setShortcuts(QKeySequence::Undo);
+    QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName(QStringLiteral("actionRedo"));
+    redo->setShortcuts(QKeySequence::Redo); // Ctrl+Shift+Z and Ctrl+Y
+    edit->addAction(undo);
+    edit->addAction(redo);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* frame = view->addAction(tr("&Frame All"), viewport_, &TerrainViewport::frameAll);
@@ -137,14 +313,15 @@ void MainWindow::createMenus()
     frame->setShortcut(Qt::Key_F);
     // Back to the camera the project file holds.
     view->addAction(tr("&Reset Camera"), this, [this] {
-        if (project_.view.mode == ViewMode::Materials) {
-            project_.materials.camera = savedMaterialCamera_;
-            viewport_->setMaterials(project_.materials);
+        if (project().view.mode == ViewMode::Materials) {
+            doc_->setMaterialCamera(savedMaterialCamera_);
             return;
         }
-        project_.camera = savedCamera_;
-        viewport_->setCamera(savedCamera_);
+        doc_->setCamera(savedCamera_);
     });
+    bookmarksMenu_ = view->addMenu(tr("&Bookmarks"));
+    bookmarksMenu_->setObjectName(QStringLiteral("menuBookmarks"));
+    rebuildBookmarksMenu();
     view->addSeparator();
     auto* views = new QActionGroup(this);
     const std::tuple<QString, ViewMode, const char*, Qt::Key> viewModes[] = {
@@ -166,42 +343,172 @@ void MainWindow::createMenus()
         a->setObjectName(QStringLiteral("actionMaterialPreset_") + name);
         a->setToolTip(QString::fromLatin1(preset.description));
         a->setStatusTip(a->toolTip());
-        connect(a, &QAction::triggered, this, [this, name] {
-            project_.materials = *applyMaterialPreset(name, project_.materials);
-            viewport_->setMaterials(project_.materials);
-            reloadMaterialImages();
-            setViewMode(ViewMode::Materials);
-        });
+        connect(a, &QAction::triggered, this, [this, name] { applyMaterialPreset(name); });
     }
     wipeAction_ = view->addAction(tr("A/B &Wipe"));
     wipeAction_->setObjectName(QStringLiteral("actionWipe"));
     wipeAction_->setCheckable(true);
     wipeAction_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_W)); // Ctrl+W is Close
     wipeAction_->setToolTip(tr("Panes 1 and 2 over the whole view, split by a line you drag"));
-    connect(wipeAction_, &QAction::toggled, this, [this](bool on) {
-        if (on == project_.materials.wipe) return;
-        project_.materials.wipe = on && project_.materials.panes.size() >= 2;
-        viewport_->setMaterials(project_.materials);
+    connect(wipeAction_, &QAction::triggered, this, [this](bool on) {
+        doc_->edit(on ? tr("A/B wipe on") : tr("A/B wipe off"), [on](Project& p) { p.materials.wipe = on; });
         if (on) setViewMode(ViewMode::Materials);
     });
     view->addSeparator();
     auto* group = new QActionGroup(this);
-    const std::pair<QString, DebugView> modes[] = {
-        {tr("&Shaded"), DebugView::Shaded},
-        {tr("&Normals as Colour"), DebugView::Normals},
-        {tr("&Ambient Occlusion Only"), DebugView::AmbientOcclusion}};
+    const std::tuple<QString, DebugView, const char*> modes[] = {
+        {tr("&Shaded"), DebugView::Shaded, "actionShaded"},
+        {tr("&Normals as Colour"), DebugView::Normals, "actionNormals"},
+        {tr("&Ambient Occlusion Only"), DebugView::AmbientOcclusion, "actionAo"},
+        {tr("Triplanar &Weights"), DebugView::TriplanarWeights, "actionWeights"}};
     int key = Qt::Key_1;
-    for (const auto& [label, mode] : modes) {
+    for (const auto& [label, mode, name] : modes) {
         QAction* a = view->addAction(label);
+        a->setObjectName(QLatin1String(name));
         a->setCheckable(true);
-        a->setChecked(mode == DebugView::Shaded);
         a->setShortcut(QKeySequence(Qt::ALT | Qt::Key(key++)));
         group->addAction(a);
-        const DebugView m = mode;
-        connect(a, &QAction::triggered, this, [this, m] {
-            project_.view.debug = m;
-            viewport_->setDebugView(m);
+        connect(a, &QAction::triggered, this,
+                [this, m = mode] { doc_->edit(tr("Debug view"), [m](Project& p) { p.view.debug = m; }); });
+    }
+    view->addSeparator();
+    QMenu* navigation = view->addMenu(tr("&Navigation"));
+    auto* navGroup = new QActionGroup(this);
+    const std::tuple<QString, TerrainViewport::Navigation, const char*> navs[] = {
+        {tr("&Blender-like (drag orbits, shift-drag pans)"), TerrainViewport::Navigation::Blender,
+         "actionNavBlender"},
+        {tr("&Maya / Substance-like (Alt + left, middle, right drag)"), TerrainViewport::Navigation::Maya,
+         "actionNavMaya"}};
+    for (const auto& [label, nav, name] : navs) {
+        QAction* a = navigation->addAction(label);
+        a->setObjectName(QLatin1String(name));
+        a->setCheckable(true);
+        a->setChecked(nav == viewport_->navigation());
+        navGroup->addAction(a);
+        connect(a, &QAction::triggered, this, [this, n = nav] {
+            viewport_->setNavigation(n);
+            QSettings().setValue(QStringLiteral("view/navigation"), n == TerrainViewport::Navigation::Maya
+                                                                        ? QStringLiteral("maya")
+                                                                        : QStringLiteral("blender"));
         });
+    }
+    QAction* overlay = view->addAction(tr("Viewport &Overlay"));
+    overlay->setObjectName(QStringLiteral("actionOverlay"));
+    overlay->setCheckable(true);
+    overlay->setChecked(true);
+    connect(overlay, &QAction::toggled, overlay_, &QLabel::setVisible);
+    docksMenu_ = view->addMenu(tr("&Panels"));
+    for (QDockWidget* d : findChildren<QDockWidget*>()) docksMenu_->addAction(d->toggleViewAction());
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    recentMenu_->clear();
+    const QStringList files = recentFiles();
+    for (const QString& f : files) {
+        QAction* a = recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openWithPrompt(f); });
+        a->setToolTip(f);
+        a->setStatusTip(f);
+    }
+    recentMenu_->setEnabled(!files.isEmpty());
+}
+
+QStringList MainWindow::recentFiles() const
+{
+    // Pruned of files that are gone, every time the list is read.
+    QStringList files = QSettings().value(QStringLiteral("files/recent")).toStringList();
+    files.erase(
+        std::remove_if(files.begin(), files.end(), [](const QString& f) { return !QFileInfo::exists(f); }),
+        files.end());
+    return files;
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+    if (!isWritablePath(path)) return;
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    QStringList files = recentFiles();
+    files.removeAll(absolute);
+    files.prepend(absolute);
+    while (files.size() > kMaxRecent) files.removeLast();
+    QSettings settings;
+    settings.setValue(QStringLiteral("files/recent"), files);
+    settings.setValue(QStringLiteral("files/lastDirectory"), QFileInfo(absolute).absolutePath());
+}
+
+QString MainWindow::lastDirectory() const
+{
+    const QString dir = QSettings().value(QStringLiteral("files/lastDirectory")).toString();
+    return dir.isEmpty() ? QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) : dir;
+}
+
+void MainWindow::restoreSettings()
+{
+    QSettings settings;
+    if (settings.contains(QStringLiteral("window/geometry")))
+        restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    if (settings.contains(QStringLiteral("window/state")))
+        restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    const bool maya = settings.value(QStringLiteral("view/navigation")).toString() == QLatin1String("maya");
+    viewport_->setNavigation(maya ? TerrainViewport::Navigation::Maya : TerrainViewport::Navigation::Blender);
+    if (auto* a = findChild<QAction*>(QLatin1String(maya ? "actionNavMaya" : "actionNavBlender")))
+        a->setChecked(true);
+}
+
+void MainWindow::saveSettings() const
+{
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), saveState());
+}
+
+void MainWindow::rebuildBookmarksMenu()
+{
+    bookmarksMenu_->clear();
+    QAction* add = bookmarksMenu_->addAction(tr("&Add Bookmark..."), this, [this] {
+        const auto& marks = project().view.bookmarks;
+        QString name = tr("View %1").arg(marks.size() + 1);
+        if (dialogsAllowed()) {
+            bool ok = false;
+            name = QInputDialog::getText(this, tr("Bookmark the camera"), tr("Name"), QLineEdit::Normal, name,
+                                         &ok);
+            if (!ok || name.isEmpty()) return;
+        }
+        CameraBookmark b;
+        b.name = name;
+        b.view = project().view.mode;
+        b.camera = b.view == ViewMode::Materials ? project().materials.camera : project().camera;
+        doc_->edit(tr("Bookmark %1").arg(name), [&](Project& p) {
+            if (int(p.view.bookmarks.size()) < kBookmarkList.maxCount) p.view.bookmarks.push_back(b);
+        });
+    });
+    add->setObjectName(QStringLiteral("actionAddBookmark"));
+    add->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
+    const auto& marks = project().view.bookmarks;
+    if (!marks.empty()) bookmarksMenu_->addSeparator();
+    for (size_t i = 0; i < marks.size(); ++i) {
+        const CameraBookmark b = marks[i];
+        QAction* go = bookmarksMenu_->addAction(
+            tr("%1 (%2)").arg(b.name, b.view == ViewMode::Materials ? tr("materials") : tr("terrain")), this,
+            [this, b] {
+                setViewMode(b.view);
+                if (b.view == ViewMode::Materials)
+                    doc_->setMaterialCamera(b.camera);
+                else
+                    doc_->setCamera(b.camera);
+            });
+        go->setObjectName(QStringLiteral("actionBookmark_%1").arg(i));
+        if (i < 9) go->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key(Qt::Key_1 + int(i))));
+    }
+    if (!marks.empty()) {
+        QMenu* remove = bookmarksMenu_->addMenu(tr("&Remove"));
+        for (size_t i = 0; i < marks.size(); ++i)
+            remove->addAction(marks[i].name, this, [this, i] {
+                doc_->edit(tr("Remove bookmark"), [i](Project& p) {
+                    if (i < p.view.bookmarks.size())
+                        p.view.bookmarks.erase(p.view.bookmarks.begin() + qsizetype(i));
+                });
+            });
     }
 }
 
@@ -227,50 +534,225 @@ bool MainWindow::openProject(const QString& path)
         box.setDetailedText(lines.join(QLatin1Char('\n')));
         box.setInformativeText(lines.mid(0, 5).join(QLatin1Char('\n')));
         box.setObjectName(QStringLiteral("openErrorBox"));
-        if (qEnvironmentVariableIsSet("STRATA_NO_DIALOGS"))
-            notify(lines.join(QStringLiteral("; ")));
-        else
+        if (dialogsAllowed())
             box.exec();
+        else
+            notify(lines.join(QStringLiteral("; ")));
         return false;
     }
     notify(configNotice_); // a broken $OCIO stays reported; the last project's notes go
-    project_ = *r.project;
-    savedCamera_ = project_.camera;
-    savedMaterialCamera_ = project_.materials.camera;
-    path_ = path;
-    setWindowTitle(tr("%1 - Strata").arg(QFileInfo(path).fileName()));
-    viewport_->setCamera(project_.camera);
-    viewport_->setLight(project_.light);
-    viewport_->setShading(project_);
-    viewport_->setColour(project_.colour);
-    viewport_->setDebugView(project_.view.debug);
-    viewport_->setMaterials(project_.materials);
-    setViewMode(project_.view.mode);
-    viewport_->setFallbackBounds(project_.grid.boundsMin, project_.grid.boundsMax);
-    if (glFailure_.isEmpty()) meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));
+    // An image's project is saved as a new project file, not over the image.
+    doc_->reset(*r.project, fromImage ? QString() : path);
+    savedCamera_ = project().camera;
+    savedMaterialCamera_ = project().materials.camera;
+    if (!fromImage) addRecent(path);
     for (const Diagnostic& w : r.warnings) notify(tr("Warning: %1").arg(w.toString()));
     if (fromImage) notify(tr("Opened the project stored in the image %1").arg(QFileInfo(path).fileName()));
-    viewport_->requestTerrain(project_);
-    textureStatus_.clear();
-    textures_->request(project_.textureSets);
+    if (glFailure_.isEmpty()) meshLabel_->setText(tr("%1: meshing...").arg(QFileInfo(path).fileName()));
     return true;
+}
+
+bool MainWindow::openWithPrompt(const QString& path)
+{
+    return maybeSave() && openProject(path);
+}
+
+void MainWindow::newProject(const QString& bundledPath)
+{
+    const ProjectLoad r = loadProject(bundledPath);
+    if (!r.ok()) return;
+    doc_->reset(*r.project, QString());
+    savedCamera_ = project().camera;
+    savedMaterialCamera_ = project().materials.camera;
+    notify(tr("New project from %1: File > Save As writes it").arg(QFileInfo(bundledPath).fileName()));
+}
+
+bool MainWindow::save()
+{
+    if (!isWritablePath(doc_->path())) {
+        const QString p = QFileDialog::getSaveFileName(this, tr("Save Project As"), lastDirectory(),
+                                                       tr("Strata projects (*.strata.json)"));
+        return !p.isEmpty() && saveAs(p);
+    }
+    return saveAs(doc_->path());
+}
+
+bool MainWindow::saveAs(const QString& path)
+{
+    if (auto error = saveProject(project(), path)) {
+        notify(*error);
+        if (dialogsAllowed()) QMessageBox::warning(this, tr("Not saved"), *error);
+        return false;
+    }
+    doc_->markSaved(path);
+    addRecent(path);
+    if (recoveryLocked_) recovery_->discard();
+    savedCamera_ = project().camera;
+    savedMaterialCamera_ = project().materials.camera;
+    notify(tr("Saved %1").arg(path));
+    return true;
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!doc_->isModified()) return true;
+    const QString name = doc_->path().isEmpty() ? tr("The new project") : QFileInfo(doc_->path()).fileName();
+    const QString question = tr("%1 has unsaved changes. Save them?").arg(name);
+    QMessageBox::StandardButton answer = QMessageBox::Cancel;
+    if (savePrompt_)
+        answer = savePrompt_(question);
+    else if (dialogsAllowed())
+        answer = QMessageBox::question(this, tr("Unsaved changes"), question,
+                                       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    else
+        answer = QMessageBox::Cancel; // nobody to ask: keep the work
+    if (answer == QMessageBox::Save) return save();
+    if (answer == QMessageBox::Discard) {
+        if (recoveryLocked_) recovery_->discard();
+        return true;
+    }
+    return false;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e)
+{
+    if (!maybeSave()) {
+        e->ignore();
+        return;
+    }
+    saveSettings();
+    e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e)
+{
+    const auto urls = e->mimeData()->urls();
+    if (urls.size() == 1 && urls.first().isLocalFile() && isOpenableFile(urls.first().toLocalFile()))
+        e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e)
+{
+    const auto urls = e->mimeData()->urls();
+    if (urls.size() != 1 || !urls.first().isLocalFile()) return;
+    e->acceptProposedAction();
+    const QString path = urls.first().toLocalFile();
+    // After the drop returns: a prompt inside a drop handler would block the drag source.
+    QTimer::singleShot(0, this, [this, path] { openWithPrompt(path); });
+}
+
+bool MainWindow::offerRecovery()
+{
+    if (!recoveryLocked_) return false;
+    QString error;
+    const auto recovered = recovery_->pending(&error);
+    if (!error.isEmpty()) notify(tr("An autosave could not be read: %1").arg(error));
+    if (!recovered) return false;
+    const QString from = recovered->originalPath.isEmpty() ? tr("an unsaved project")
+                                                           : QFileInfo(recovered->originalPath).fileName();
+    const QString question = tr("Strata did not exit cleanly. Restore the autosave of %1 from %2?")
+                                 .arg(from, QLocale().toString(recovered->saved, QLocale::ShortFormat));
+    bool restore = false;
+    if (recoveryPrompt_)
+        restore = recoveryPrompt_(question);
+    else if (dialogsAllowed())
+        restore = QMessageBox::question(this, tr("Restore autosave"), question) == QMessageBox::Yes;
+    if (!restore) {
+        recovery_->discard();
+        return false;
+    }
+    // Restored work is unsaved work: modified, and saved to the original file only when the user says so.
+    doc_->reset(recovered->project,
+                isWritablePath(recovered->originalPath) ? recovered->originalPath : QString(), true);
+    notify(tr("Restored the autosave of %1; save to keep it").arg(from));
+    return true;
+}
+
+void MainWindow::autosaveNow()
+{
+    if (!recoveryLocked_ || !doc_->isModified()) return;
+    if (auto error = recovery_->write(project(), doc_->path())) notify(*error);
+}
+
+void MainWindow::onProjectChanged(const Project& before, const Project& after)
+{
+    const bool reset = doc_->isResetting();
+    if (meshInputsDiffer(before, after) || reset || meshesShown_ == 0) viewport_->requestTerrain(after);
+    if (!(before.textureSets == after.textureSets) || reset) {
+        textureStatus_.clear();
+        textures_->request(after.textureSets);
+    } else if (setNamesDiffer(before, after)) {
+        reloadProjectImages();
+    }
+    viewport_->setShading(after);
+    viewport_->setLight(after.light);
+    viewport_->setColour(after.colour);
+    viewport_->setDebugView(after.view.debug);
+    viewport_->setMaterials(after.materials);
+    viewport_->setCamera(after.camera);
+    viewport_->setFallbackBounds(after.grid.boundsMin, after.grid.boundsMax);
+    viewport_->setViewMode(after.view.mode);
+    if (auto* a = findChild<QAction*>(QLatin1String(
+            after.view.mode == ViewMode::Materials ? "actionMaterialView" : "actionTerrainView")))
+        a->setChecked(true);
+    const char* debugActions[] = {"actionShaded", "actionNormals", "actionAo", "actionWeights"};
+    if (auto* a = findChild<QAction*>(QLatin1String(debugActions[int(after.view.debug)])))
+        a->setChecked(true);
+    wipeAction_->setEnabled(after.materials.panes.size() >= 2);
+    wipeAction_->setChecked(after.materials.wipe);
+    if (!(before.view.bookmarks == after.view.bookmarks) || reset) rebuildBookmarksMenu();
+    // Orbiting changes only a camera, many times a second: the panels show no camera.
+    Project withoutCameras = before;
+    withoutCameras.camera = after.camera;
+    withoutCameras.materials.camera = after.materials.camera;
+    if (reset || !(withoutCameras == after) || before == after) refreshDocks(after);
+    updateTitle();
+}
+
+void MainWindow::refreshDocks(const Project& project)
+{
+    density_->refresh(project);
+    pillars_->refresh(project);
+    octaves_->refresh(project);
+    material_->refresh(project);
+    texturesDock_->refresh(project);
+    lighting_->refresh(project);
+}
+
+void MainWindow::reloadProjectImages()
+{
+    // The loader filled the cache and reported its files: picking the images from it reads no file and has
+    // nothing new to say.
+    QStringList reported;
+    viewport_->setTextures(render::loadTriplanarImages(project(), *textureCache_, reported));
+    viewport_->setMaterialImages(render::loadMaterialImages(project(), *textureCache_, reported));
+}
+
+void MainWindow::updateTitle()
+{
+    const QString name = doc_->path().isEmpty() ? tr("Untitled") : QFileInfo(doc_->path()).fileName();
+    setWindowTitle(tr("%1[*] - Strata").arg(name));
+    setWindowModified(doc_->isModified());
 }
 
 void MainWindow::setViewMode(ViewMode mode)
 {
-    project_.view.mode = mode;
-    viewport_->setViewMode(mode);
-    const char* name = mode == ViewMode::Materials ? "actionMaterialView" : "actionTerrainView";
-    if (auto* a = findChild<QAction*>(QLatin1String(name))) a->setChecked(true);
-    wipeAction_->setEnabled(project_.materials.panes.size() >= 2);
-    wipeAction_->setChecked(project_.materials.wipe);
+    if (project().view.mode == mode) return;
+    doc_->edit(mode == ViewMode::Materials ? tr("Material view") : tr("Terrain view"),
+               [mode](Project& p) { p.view.mode = mode; });
 }
 
-void MainWindow::reloadMaterialImages()
+void MainWindow::applyMaterialPreset(const QString& name)
 {
-    // The sets are the project's, loaded with it; only the panes' choice of set changed.
-    QStringList warnings;
-    viewport_->setMaterialImages(render::loadMaterialImages(project_, *textureCache_, warnings));
+    const auto preset = strata::applyMaterialPreset(name, project().materials);
+    if (!preset) return;
+    doc_->edit(tr("Material layout %1").arg(name), [&](Project& p) {
+        const CameraSettings camera = p.materials.camera;
+        p.materials = *preset;
+        p.materials.camera = camera; // the camera is the view's: set below, outside the undo history
+        p.view.mode = ViewMode::Materials;
+    });
+    doc_->setMaterialCamera(preset->camera);
 }
 
 QString MainWindow::presetTitle(const QString& name)
@@ -281,6 +763,22 @@ QString MainWindow::presetTitle(const QString& name)
     if (name == QLatin1String("shapes")) return tr("&Shapes");
     if (name == QLatin1String("wipe")) return tr("Normal vs Occlusion, A/B &Wipe");
     return name;
+}
+
+ExportDialog* MainWindow::openExportDialog()
+{
+    const QString base = doc_->path().isEmpty() ? tr("untitled") : QFileInfo(doc_->path()).completeBaseName();
+    const QString suggested = lastDirectory() + QLatin1Char('/') +
+                              QString(base).remove(QStringLiteral(".strata")) + QStringLiteral(".png");
+    const qreal dpr = viewport_->devicePixelRatioF();
+    auto* dialog = new ExportDialog(exporter_, colourConfig_, project(),
+                                    QSize(int(viewport_->width() * dpr), int(viewport_->height() * dpr)),
+                                    lastMesh_, suggested, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &ExportDialog::exported, this,
+            [this](const QString& path) { notify(tr("Exported %1").arg(path)); });
+    dialog->show();
+    return dialog;
 }
 
 QString MainWindow::statistics(const Mesh& mesh, const TerrainBuildStats& stats) const
@@ -299,8 +797,25 @@ QString MainWindow::statistics(const Mesh& mesh, const TerrainBuildStats& stats)
 void MainWindow::onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats)
 {
     busy_->setVisible(rebuilder_->busy());
+    ++meshesShown_;
+    triangles_ = mesh->triangleCount();
+    lastRebuild_ = tr("%1 ms").arg(stats.totalMs(), 0, 'f', 0);
     if (glFailure_.isEmpty()) meshLabel_->setText(statistics(*mesh, stats));
+    lastMesh_ = mesh;
     viewport_->setMesh(std::move(mesh));
+}
+
+void MainWindow::updateOverlay()
+{
+    const QLocale locale;
+    overlay_->setText(
+        tr("%1 ms/frame (%2 fps)\n%3, %4 triangles\nlast rebuild %5")
+            .arg(viewport_->lastFrameMs(), 0, 'f', 0)
+            .arg(viewport_->lastFrameMs() > 0 ? 1000.0 / viewport_->lastFrameMs() : 0.0, 0, 'f', 1)
+            .arg(mesherName_.isEmpty() ? tr("no mesher yet") : mesherName_)
+            .arg(locale.toString(qulonglong(triangles_)))
+            .arg(lastRebuild_.isEmpty() ? tr("-") : lastRebuild_));
+    overlay_->adjustSize();
 }
 
 QString MainWindow::meshStatus() const
@@ -326,7 +841,7 @@ void MainWindow::showGlFailure(const QString& message)
     glFailure_ = message;
     mesherLabel_->setText(tr("OpenGL unavailable"));
     meshLabel_->setText(message);
-    if (!qEnvironmentVariableIsSet("STRATA_NO_DIALOGS")) QMessageBox::critical(this, tr("OpenGL"), message);
+    if (dialogsAllowed()) QMessageBox::critical(this, tr("OpenGL"), message);
 }
 
 } // namespace strata::ui

@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QSurfaceFormat>
+#include <QTimer>
 
 #include <cstdio>
 
@@ -39,6 +40,8 @@ int runStudio(int& argc, char** argv, const QString& projectPath)
     window.resize(1280, 800);
     window.show();
     window.openProject(projectPath.isEmpty() ? QString::fromLatin1(kBundledDefaultProject) : projectPath);
+    // A studio that did not exit cleanly left its autosave: offer it once the window is up.
+    QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     return app.exec();
 }
 

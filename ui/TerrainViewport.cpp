@@ -12,6 +12,7 @@
 #include "OrbitCamera.h"
 #include "Project.h"
 
+#include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QWheelEvent>
@@ -125,6 +126,8 @@ void TerrainViewport::paintGL()
         renderer_->setTextures(textures_);
         texturesDirty_ = false;
     }
+    QElapsedTimer timer;
+    timer.start();
     const qreal dpr = devicePixelRatioF();
     std::string colourProblemText;
     if (mode_ == ViewMode::Materials) {
@@ -147,6 +150,8 @@ void TerrainViewport::paintGL()
         renderer_->present(defaultFramebufferObject(), colour_);
         colourProblemText = renderer_->colourError();
     }
+    lastFrameMs_ = double(timer.nsecsElapsed()) / 1e6;
+    Q_EMIT frameDrawn();
     const QString colourError = QString::fromStdString(colourProblemText);
     if (colourError != lastColourError_) {
         lastColourError_ = colourError;
@@ -329,16 +334,25 @@ bool TerrainViewport::nearWipeLine(QPointF position) const
 void TerrainViewport::mousePressEvent(QMouseEvent* e)
 {
     lastMouse_ = e->position().toPoint();
-    const bool sweepLight = e->button() == Qt::RightButton ||
-                            (e->button() == Qt::LeftButton && (e->modifiers() & Qt::ControlModifier));
-    if (sweepLight)
+    const Qt::MouseButton b = e->button();
+    const Qt::KeyboardModifiers m = e->modifiers();
+    drag_ = Drag::None;
+    if (navigation_ == Navigation::Maya && (m & Qt::AltModifier)) {
+        // Alt + left orbits, Alt + middle pans, Alt + right zooms (Maya, Substance).
+        drag_ = b == Qt::LeftButton     ? Drag::Orbit
+                : b == Qt::MiddleButton ? Drag::Pan
+                : b == Qt::RightButton  ? Drag::Zoom
+                                        : Drag::None;
+    } else if (b == Qt::RightButton || (b == Qt::LeftButton && (m & Qt::ControlModifier))) {
         drag_ = Drag::Light;
-    else if (e->button() == Qt::LeftButton && nearWipeLine(e->position()))
+    } else if (b == Qt::LeftButton && nearWipeLine(e->position())) {
         drag_ = Drag::Wipe;
-    else if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton)
-        drag_ = Drag::Camera;
-    else
-        drag_ = Drag::None;
+    } else if (navigation_ == Navigation::Blender && b == Qt::LeftButton) {
+        drag_ = (m & Qt::ShiftModifier) ? Drag::Pan : Drag::Orbit;
+    } else if (navigation_ == Navigation::Blender && b == Qt::MiddleButton) {
+        drag_ = Drag::Pan;
+    }
+    if (drag_ == Drag::Light || drag_ == Drag::Wipe) Q_EMIT dragStarted();
 }
 
 void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
@@ -370,9 +384,10 @@ void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
         return;
     }
     CameraSettings c = activeCamera();
-    const bool pan = (e->buttons() & Qt::MiddleButton) || (e->modifiers() & Qt::ShiftModifier);
-    if (pan)
+    if (drag_ == Drag::Pan)
         OrbitCamera::pan(c, float(d.x()), float(d.y()), float(height()));
+    else if (drag_ == Drag::Zoom)
+        OrbitCamera::zoom(c, float(d.x() - d.y()) / 40.0f);
     else
         OrbitCamera::orbit(c, -float(d.x()) * kOrbitDegreesPerPixel, float(d.y()) * kOrbitDegreesPerPixel);
     changeCamera(c);
@@ -380,6 +395,7 @@ void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
 
 void TerrainViewport::mouseReleaseEvent(QMouseEvent*)
 {
+    if (drag_ == Drag::Light || drag_ == Drag::Wipe) Q_EMIT dragFinished();
     drag_ = Drag::None;
 }
 

@@ -63,6 +63,14 @@ public:
     void frameAll();
     void setFallbackBounds(glm::vec3 lo, glm::vec3 hi);
 
+    // How mouse buttons move the camera: Blender-like (left orbits, shift-left or middle pans, wheel zooms)
+    // or Maya/Substance-like (Alt + left orbits, Alt + middle pans, Alt + right zooms; wheel zooms).
+    enum class Navigation { Blender, Maya };
+    void setNavigation(Navigation n) { navigation_ = n; }
+    Navigation navigation() const { return navigation_; }
+    // The last frame's time on the CPU side (scene + present), milliseconds.
+    double lastFrameMs() const { return lastFrameMs_; }
+
     // Empty while GL works; the reason otherwise (version too old, shader failure).
     const QString& glError() const { return glError_; }
 
@@ -78,6 +86,10 @@ Q_SIGNALS:
     void materialCameraChanged(const strata::CameraSettings& camera);
     void lightChanged(const strata::LightSettings& light);
     void wipeMoved(float position);
+    // A drag that edits the project (the sun, the wipe line) begins and ends: one undo step.
+    void dragStarted();
+    void dragFinished();
+    void frameDrawn();
     void glFailed(const QString& message);
     // The colour config or the project's display/view could not be used (a fallback is shown); an empty
     // message when that is over.
@@ -99,7 +111,7 @@ private:
     CameraSettings& activeCamera();
     bool nearWipeLine(QPointF position) const;
 
-    enum class Drag { None, Camera, Light, Wipe };
+    enum class Drag { None, Orbit, Pan, Zoom, Light, Wipe };
 
     std::unique_ptr<render::TerrainRenderer> renderer_;
     std::unique_ptr<render::MaterialRenderer> materials_;
@@ -125,6 +137,8 @@ private:
     glm::vec3 boundsLo_{-1.0f}, boundsHi_{1.0f};
     QPoint lastMouse_;
     Drag drag_ = Drag::None;
+    Navigation navigation_ = Navigation::Blender;
+    double lastFrameMs_ = 0;
 };
 
 } // namespace strata::ui

@@ -13,6 +13,8 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QProcess>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -21,8 +23,17 @@ using strata::ui::MainWindow;
 
 class MainWindowTest : public QObject {
     Q_OBJECT
+    QTemporaryDir settingsDir_;
 private Q_SLOTS:
-    void initTestCase() { qputenv("STRATA_NO_DIALOGS", "1"); }
+    void initTestCase()
+    {
+        qputenv("STRATA_NO_DIALOGS", "1");
+        // Settings, recent files and autosaves of these tests go to a folder of their own.
+        QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(settingsDir_.isValid());
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
+        QSettings().clear();
+    }
 
     void opensMeshesAndDrawsTheProject()
     {
@@ -89,7 +100,7 @@ private Q_SLOTS:
     void orbitPanZoomAndFrame()
     {
         MainWindow w;
-        w.resize(900, 600);
+        w.resize(1400, 900); // the docks take their share; the viewport keeps a usual aspect
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.openProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json")));
@@ -129,7 +140,12 @@ private Q_SLOTS:
         v->setFocus();
         QTest::keyClick(v, Qt::Key_F);
         QVERIFY(glm::length(v->camera().target) < 0.02f);
-        QVERIFY(v->camera().distance > 1.0f && v->camera().distance < 5.0f);
+        // Close enough that the sphere (bounding radius 1.4) fills the narrower side of the viewport.
+        QVERIFY2(v->camera().distance > 1.0f && v->camera().distance < 6.5f,
+                 qPrintable(QStringLiteral("distance %1, viewport %2 x %3")
+                                .arg(double(v->camera().distance))
+                                .arg(v->width())
+                                .arg(v->height())));
     }
 
     void invalidProjectKeepsTheCurrentOne()
@@ -325,6 +341,8 @@ int main(int argc, char** argv)
 {
     strata::ui::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("StrataTests"));
+    QApplication::setApplicationName(QStringLiteral("StrataGuiTest"));
     MainWindowTest t;
     return QTest::qExec(&t, argc, argv);
 }

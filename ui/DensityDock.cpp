@@ -1,0 +1,75 @@
+#include "DensityDock.h"
+
+#include "ProjectFile.h"
+
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QRandomGenerator>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+namespace strata::ui {
+
+DensityDock::DensityDock(ProjectDocument* doc, QWidget* parent)
+    : QDockWidget(tr("Density"), parent)
+{
+    setObjectName(QStringLiteral("dockDensity"));
+    auto* body = new QWidget;
+    auto* layout = new QVBoxLayout(body);
+    model_ = new ParamPanel(doc, body);
+    model_->add("density.preset");
+    ParamEditor* seed = model_->add("density.seed");
+    // The seed's row gains a button: a new random seed is one undoable edit like any other.
+    auto* randomise = new QPushButton(tr("Randomise"), seed);
+    randomise->setObjectName(QStringLiteral("randomiseSeed"));
+    randomise->setToolTip(tr("A new random seed for the four noise volumes"));
+    seed->layout()->addWidget(randomise);
+    connect(randomise, &QPushButton::clicked, doc, [doc] {
+        const int value = int(QRandomGenerator::global()->bounded(10000));
+        doc->edit(tr("Randomise seed"), [value](Project& p) { p.density.seed = value; });
+    });
+    model_->addAll("density.", {"density.preset", "density.seed"});
+    layout->addWidget(model_);
+
+    auto* gridBox = new QGroupBox(tr("Grid"), body);
+    auto* gridLayout = new QVBoxLayout(gridBox);
+    grid_ = new ParamPanel(doc, gridBox);
+    grid_->addAll("grid.");
+    gridLayout->addWidget(grid_);
+    memory_ = new QLabel(gridBox);
+    memory_->setObjectName(QStringLiteral("gridMemory"));
+    gridLayout->addWidget(memory_);
+    layout->addWidget(gridBox);
+    layout->addStretch(1);
+
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(body);
+    scroll->setWidgetResizable(true);
+    setWidget(scroll);
+}
+
+void DensityDock::refresh(const Project& project)
+{
+    model_->refresh(project);
+    grid_->refresh(project);
+    const GridSettings& g = project.grid;
+    const double mib = gridMemoryBytes(g) / (1024.0 * 1024.0);
+    const long long voxels =
+        (long long)g.blocksX * g.blocksY * g.blocksZ * g.voxelsPerBlock * g.voxelsPerBlock * g.voxelsPerBlock;
+    const bool over = gridMemoryBytes(g) > kGridMemoryBudgetBytes;
+    memory_->setText(tr("%1 x %2 x %3 blocks of %4^3: %L5 voxels, %6 MiB%7")
+                         .arg(g.blocksX)
+                         .arg(g.blocksY)
+                         .arg(g.blocksZ)
+                         .arg(g.voxelsPerBlock)
+                         .arg(voxels)
+                         .arg(mib, 0, 'f', mib < 10 ? 1 : 0)
+                         .arg(over ? tr(" - over the %1 GiB budget: not meshed")
+                                         .arg(kGridMemoryBudgetBytes / (1024.0 * 1024 * 1024), 0, 'f', 0)
+                                   : QString()));
+    memory_->setStyleSheet(over ? QStringLiteral("color: #c0392b") : QString());
+}
+
+} // namespace strata::ui

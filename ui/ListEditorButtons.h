@@ -1,0 +1,39 @@
+#pragma once
+// Add, remove, move up and move down for a list in the project (pillars, octaves, panes), as undoable
+// edits that keep the selection on the element the user acted on.
+
+#include "ProjectDocument.h"
+
+#include <QWidget>
+
+#include <functional>
+
+class QPushButton;
+
+namespace strata::ui {
+
+class ListEditorButtons : public QWidget {
+    Q_OBJECT
+public:
+    struct Operations {
+        QString noun; // "pillar"
+        int maxCount; // the list's limit (ParamTable)
+        int minCount = 0;
+        std::function<int(const Project&)> count;
+        std::function<void(Project&, int at)> insert; // a new element at `at`
+        std::function<void(Project&, int at)> remove;
+        std::function<void(Project&, int a, int b)> swap;
+    };
+    ListEditorButtons(ProjectDocument* doc, Operations ops, std::function<int()> selected,
+                      std::function<void(int)> select, QWidget* parent = nullptr);
+    void refresh(const Project& project);
+
+private:
+    ProjectDocument* doc_;
+    Operations ops_;
+    std::function<int()> selected_;
+    std::function<void(int)> select_;
+    QPushButton *add_, *remove_, *up_, *down_;
+};
+
+} // namespace strata::ui

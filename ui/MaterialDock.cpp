@@ -1,0 +1,118 @@
+#include "MaterialDock.h"
+
+#include "MaterialPresets.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+namespace strata::ui {
+
+MaterialDock::MaterialDock(ProjectDocument* doc, QWidget* parent)
+    : QDockWidget(tr("Material"), parent)
+    , doc_(doc)
+{
+    setObjectName(QStringLiteral("dockMaterial"));
+    auto* body = new QWidget;
+    auto* layout = new QVBoxLayout(body);
+    auto* terrainBox = new QGroupBox(tr("Terrain parallax"), body);
+    auto* terrainLayout = new QVBoxLayout(terrainBox);
+    terrain_ = new ParamPanel(doc, terrainBox);
+    terrain_->addAll("material.");
+    terrainLayout->addWidget(terrain_);
+    layout->addWidget(terrainBox);
+
+    auto* paneBox = new QGroupBox(tr("Material view"), body);
+    paneLayout_ = new QVBoxLayout(paneBox);
+    auto* presetRow = new QHBoxLayout;
+    auto* presets = new QComboBox(paneBox);
+    presets->setObjectName(QStringLiteral("materialPreset"));
+    for (const MaterialPreset& p : materialPresets()) {
+        presets->addItem(QString::fromLatin1(p.name));
+        presets->setItemData(presets->count() - 1, QString::fromLatin1(p.description), Qt::ToolTipRole);
+    }
+    auto* apply = new QPushButton(tr("Apply Layout"), paneBox);
+    apply->setObjectName(QStringLiteral("applyMaterialPreset"));
+    presetRow->addWidget(presets, 1);
+    presetRow->addWidget(apply);
+    paneLayout_->addLayout(presetRow);
+    connect(apply, &QPushButton::clicked, this,
+            [this, presets] { Q_EMIT presetChosen(presets->currentText()); });
+    view_ = new ParamPanel(doc, paneBox);
+    view_->add("materials.wipe");
+    view_->add("materials.wipePosition");
+    paneLayout_->addWidget(view_);
+    panes_ = new QComboBox(paneBox);
+    panes_->setObjectName(QStringLiteral("paneChooser"));
+    paneLayout_->addWidget(panes_);
+    connect(panes_, &QComboBox::currentIndexChanged, this, [this](int k) {
+        selected_ = k;
+        refresh(doc_->project());
+    });
+    ListEditorButtons::Operations ops;
+    ops.noun = tr("pane");
+    ops.maxCount = kMaterialPaneList.maxCount;
+    ops.minCount = 1;
+    ops.count = [](const Project& p) { return int(p.materials.panes.size()); };
+    ops.insert = [](Project& p, int at) {
+        // A copy of the selected pane is what one compares against: start from it.
+        MaterialPane pane = at > 0 ? p.materials.panes[size_t(at - 1)] : defaultMaterialPane();
+        p.materials.panes.insert(p.materials.panes.begin() + at, pane);
+    };
+    ops.remove = [](Project& p, int at) {
+        p.materials.panes.erase(p.materials.panes.begin() + at);
+        if (p.materials.panes.size() < 2) p.materials.wipe = false;
+    };
+    ops.swap = [](Project& p, int a, int b) {
+        std::swap(p.materials.panes[size_t(a)], p.materials.panes[size_t(b)]);
+    };
+    buttons_ = new ListEditorButtons(
+        doc, ops, [this] { return selected_; },
+        [this](int k) {
+            selected_ = k;
+            refresh(doc_->project());
+        },
+        paneBox);
+    paneLayout_->addWidget(buttons_);
+    layout->addWidget(paneBox);
+    layout->addStretch(1);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(body);
+    scroll->setWidgetResizable(true);
+    setWidget(scroll);
+}
+
+void MaterialDock::refresh(const Project& project)
+{
+    terrain_->refresh(project);
+    view_->refresh(project);
+    const auto& panes = project.materials.panes;
+    selected_ = std::clamp(selected_, 0, int(panes.size()) - 1);
+    {
+        const QSignalBlocker block(panes_);
+        while (panes_->count() > int(panes.size())) panes_->removeItem(panes_->count() - 1);
+        while (panes_->count() < int(panes.size())) panes_->addItem(QString());
+        for (int k = 0; k < int(panes.size()); ++k)
+            panes_->setItemText(k, tr("Pane %1: %2").arg(k + 1).arg(materialPaneLabel(panes[size_t(k)])));
+        panes_->setCurrentIndex(selected_);
+    }
+    if (selected_ != fieldsFor_ || !fields_) {
+        delete fields_;
+        fields_ = nullptr;
+        fieldsFor_ = selected_;
+        if (selected_ >= 0) {
+            fields_ = new ParamPanel(doc_, widget());
+            auto list = [](auto& p) { return &p.materials.panes; };
+            for (const MaterialPaneField& f : materialPaneFields())
+                fields_->add(bindListField(f, toQString(kMaterialPaneList.key), selected_, list));
+            paneLayout_->addWidget(fields_);
+        }
+    }
+    if (fields_) fields_->refresh(project);
+    buttons_->refresh(project);
+}
+
+} // namespace strata::ui

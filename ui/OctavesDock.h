@@ -1,0 +1,34 @@
+#pragma once
+// The Noise Octaves dock: the octaves as a table (add, remove, reorder), the selected one's volume,
+// frequency, amplitude and target, and the amplitude spectrum of them all.
+
+#include "ListEditorButtons.h"
+#include "ParamPanel.h"
+#include "SpectrumPlot.h"
+
+#include <QDockWidget>
+
+class QTableWidget;
+class QVBoxLayout;
+
+namespace strata::ui {
+
+class OctavesDock : public QDockWidget {
+    Q_OBJECT
+public:
+    OctavesDock(ProjectDocument* doc, QWidget* parent = nullptr);
+    void refresh(const Project& project);
+    QTableWidget* table() const { return table_; }
+
+private:
+    ProjectDocument* doc_;
+    QTableWidget* table_;
+    SpectrumPlot* plot_;
+    ListEditorButtons* buttons_;
+    ParamPanel* fields_ = nullptr;
+    int fieldsFor_ = -2;
+    int selected_ = -1;
+    QVBoxLayout* layout_;
+};
+
+} // namespace strata::ui

@@ -1,0 +1,53 @@
+#include "ParamPanel.h"
+
+#include <QFormLayout>
+#include <QLabel>
+
+namespace strata::ui {
+
+ParamPanel::ParamPanel(ProjectDocument* doc, QWidget* parent)
+    : QWidget(parent)
+    , doc_(doc)
+    , form_(new QFormLayout(this))
+{
+    form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form_->setContentsMargins(6, 6, 6, 6);
+}
+
+ParamEditor* ParamPanel::add(std::string_view key, const QString& label)
+{
+    const ProjectParam* p = findProjectParam(key);
+    if (!p) qFatal("ParamPanel: no parameter %.*s", int(key.size()), key.data());
+    ParamBinding b = bindProjectParam(*p);
+    if (!label.isEmpty()) b.label = label;
+    return add(std::move(b), p->presets);
+}
+
+ParamEditor* ParamPanel::add(ParamBinding binding, unsigned presets)
+{
+    const QString label = binding.label;
+    auto* editor = new ParamEditor(doc_, std::move(binding), this);
+    form_->addRow(label, editor);
+    rows_.push_back({editor, presets});
+    return editor;
+}
+
+void ParamPanel::addAll(std::string_view prefix, std::initializer_list<std::string_view> except)
+{
+    for (const ProjectParam& p : projectParams()) {
+        if (p.key.substr(0, prefix.size()) != prefix) continue;
+        if (std::find(except.begin(), except.end(), p.key) != except.end()) continue;
+        add(p.key);
+    }
+}
+
+void ParamPanel::refresh(const Project& project)
+{
+    const unsigned active = presetBit(project.density.preset);
+    for (const Row& r : rows_) {
+        r.editor->refresh(project);
+        form_->setRowVisible(r.editor, (r.presets & active) != 0);
+    }
+}
+
+} // namespace strata::ui

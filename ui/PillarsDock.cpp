@@ -1,0 +1,105 @@
+#include "PillarsDock.h"
+
+#include <QLabel>
+#include <QListWidget>
+#include <QSlider>
+#include <QVBoxLayout>
+
+namespace strata::ui {
+
+PillarsDock::PillarsDock(ProjectDocument* doc, QWidget* parent)
+    : QDockWidget(tr("Pillars"), parent)
+    , doc_(doc)
+{
+    setObjectName(QStringLiteral("dockPillars"));
+    auto* body = new QWidget;
+    layout_ = new QVBoxLayout(body);
+    view_ = new PillarTopView(doc, body);
+    layout_->addWidget(view_, 1);
+    auto* sliceRow = new QHBoxLayout;
+    sliceRow->addWidget(new QLabel(tr("Slice height"), body));
+    sliceHeight_ = new QSlider(Qt::Horizontal, body);
+    sliceHeight_->setObjectName(QStringLiteral("sliceHeight"));
+    sliceHeight_->setRange(0, 1000);
+    sliceHeight_->setValue(500);
+    sliceHeight_->setToolTip(tr("The height of the density slice under the pillars"));
+    sliceRow->addWidget(sliceHeight_, 1);
+    layout_->addLayout(sliceRow);
+    connect(sliceHeight_, &QSlider::valueChanged, this, [this](int v) {
+        const Project& p = doc_->project();
+        view_->setSliceHeight(p.grid.boundsMin.y +
+                              (p.grid.boundsMax.y - p.grid.boundsMin.y) * float(v) / 1000.0f);
+    });
+
+    list_ = new QListWidget(body);
+    list_->setObjectName(QStringLiteral("pillarList"));
+    list_->setMaximumHeight(110);
+    layout_->addWidget(list_);
+    ListEditorButtons::Operations ops;
+    ops.noun = tr("pillar");
+    ops.maxCount = kPillarList.maxCount;
+    ops.count = [](const Project& p) { return int(p.density.pillars.size()); };
+    ops.insert = [](Project& p, int at) {
+        Pillar pillar;
+        applyDefaults(pillarFields(), pillar);
+        p.density.pillars.insert(p.density.pillars.begin() + at, pillar);
+    };
+    ops.remove = [](Project& p, int at) { p.density.pillars.erase(p.density.pillars.begin() + at); };
+    ops.swap = [](Project& p, int a, int b) {
+        std::swap(p.density.pillars[size_t(a)], p.density.pillars[size_t(b)]);
+    };
+    buttons_ = new ListEditorButtons(
+        doc, ops, [this] { return view_->selected(); }, [this](int k) { view_->setSelected(k); }, body);
+    layout_->addWidget(buttons_);
+    connect(list_, &QListWidget::currentRowChanged, view_, &PillarTopView::setSelected);
+    connect(view_, &PillarTopView::selectedChanged, this, [this](int k) {
+        if (list_->currentRow() != k) list_->setCurrentRow(k);
+        refresh(doc_->project());
+    });
+    setWidget(body);
+}
+
+void PillarsDock::rebuildFields(const Project& project)
+{
+    const int k = view_->selected();
+    if (k == fieldsFor_ && fields_) return;
+    delete fields_;
+    fields_ = nullptr;
+    fieldsFor_ = k;
+    if (k < 0 || k >= int(project.density.pillars.size())) return;
+    fields_ = new ParamPanel(doc_, widget());
+    auto list = [](auto& p) { return &p.density.pillars; };
+    for (const PillarField& f : pillarFields())
+        fields_->add(bindListField(f, toQString(kPillarList.key), k, list));
+    layout_->addWidget(fields_);
+}
+
+void PillarsDock::refresh(const Project& project)
+{
+    view_->refresh(project);
+    const int n = int(project.density.pillars.size());
+    if (list_->count() != n) {
+        const QSignalBlocker block(list_);
+        list_->clear();
+        for (int k = 0; k < n; ++k) list_->addItem(QString());
+    }
+    for (int k = 0; k < n; ++k) {
+        const Pillar& p = project.density.pillars[size_t(k)];
+        list_->item(k)->setText(tr("%1: (%2, %3)  strength %4")
+                                    .arg(k + 1)
+                                    .arg(double(p.x), 0, 'f', 2)
+                                    .arg(double(p.z), 0, 'f', 2)
+                                    .arg(double(p.strength), 0, 'g', 3));
+    }
+    {
+        const QSignalBlocker block(list_);
+        list_->setCurrentRow(view_->selected());
+    }
+    rebuildFields(project);
+    if (fields_) fields_->refresh(project);
+    buttons_->refresh(project);
+    setEnabled(project.density.preset == DensityPreset::Cascades);
+    setToolTip(isEnabled() ? QString() : tr("Pillars belong to the cascades preset"));
+}
+
+} // namespace strata::ui

@@ -1,0 +1,123 @@
+#include "ProjectDocument.h"
+
+#include "ProjectFile.h"
+
+#include <QUndoCommand>
+
+namespace strata::ui {
+
+class ProjectEditCommand : public QUndoCommand {
+public:
+    ProjectEditCommand(ProjectDocument* doc, Project before, Project after, const QString& text, QString key,
+                       int gesture)
+        : QUndoCommand(text)
+        , doc_(doc)
+        , before_(std::move(before))
+        , after_(std::move(after))
+        , key_(std::move(key))
+        , gesture_(gesture)
+    {
+    }
+    void undo() override { doc_->apply(before_, false); }
+    void redo() override { doc_->apply(after_, false); }
+    int id() const override { return 1; } // every edit is this command; mergeWith decides
+    bool mergeWith(const QUndoCommand* other) override
+    {
+        const auto* o = static_cast<const ProjectEditCommand*>(other);
+        if (gesture_ == 0 || o->gesture_ != gesture_ || o->key_ != key_ || key_.isEmpty()) return false;
+        after_ = o->after_;
+        return true;
+    }
+
+private:
+    ProjectDocument* doc_;
+    Project before_, after_;
+    QString key_;
+    int gesture_;
+};
+
+ProjectDocument::ProjectDocument(QObject* parent)
+    : QObject(parent)
+    , project_(Project::defaults())
+{
+    connect(&undo_, &QUndoStack::cleanChanged, this, [this] { Q_EMIT modifiedChanged(isModified()); });
+}
+
+void ProjectDocument::reset(const Project& project, const QString& path, bool modified)
+{
+    const bool wasModified = isModified();
+    undo_.clear();
+    undo_.setClean();
+    dirtyWithoutUndo_ = modified;
+    path_ = path;
+    resetting_ = true;
+    apply(project, true);
+    resetting_ = false;
+    Q_EMIT pathChanged(path_);
+    if (wasModified != isModified()) Q_EMIT modifiedChanged(isModified());
+}
+
+void ProjectDocument::markSaved(const QString& path)
+{
+    const bool wasModified = isModified();
+    path_ = path;
+    dirtyWithoutUndo_ = false;
+    undo_.setClean();
+    Q_EMIT pathChanged(path_);
+    if (wasModified) Q_EMIT modifiedChanged(false);
+}
+
+void ProjectDocument::edit(const QString& text, const std::function<void(Project&)>& change,
+                           const QString& mergeKey)
+{
+    Project after = project_;
+    change(after);
+    if (after == project_) return;
+    // Cross-field rules (bounds, layer counts, the memory budget) hold for every state the studio shows;
+    // an edit that breaks one is refused with the rule, and the widgets go back to the project's value.
+    if (const auto problems = validateProject(after); !problems.empty()) {
+        Q_EMIT editRefused(problems.front().toString());
+        Q_EMIT changed(project_, project_);
+        return;
+    }
+    undo_.push(new ProjectEditCommand(this, project_, std::move(after), text, mergeKey, gesture_));
+}
+
+void ProjectDocument::beginGesture()
+{
+    gesture_ = nextGesture_++;
+}
+
+void ProjectDocument::endGesture()
+{
+    gesture_ = 0;
+}
+
+void ProjectDocument::setCamera(const CameraSettings& camera)
+{
+    if (project_.camera == camera) return;
+    Project after = project_;
+    after.camera = camera;
+    apply(after, true);
+}
+
+void ProjectDocument::setMaterialCamera(const CameraSettings& camera)
+{
+    if (project_.materials.camera == camera) return;
+    Project after = project_;
+    after.materials.camera = camera;
+    apply(after, true);
+}
+
+void ProjectDocument::apply(const Project& project, bool withCameras)
+{
+    Project before = project_;
+    project_ = project;
+    if (!withCameras) {
+        project_.camera = before.camera;
+        project_.materials.camera = before.materials.camera;
+    }
+    Q_EMIT changed(before, project_);
+}
+
+} // namespace strata::ui

@@ -1,0 +1,70 @@
+#pragma once
+// The open project as the studio edits it: the Project, the file it came from, and one QUndoStack. Every
+// edit is a command holding the project before and after, so undo and redo restore exactly what was
+// there; edits inside one gesture (a slider drag, a pillar drag) with the same key merge into one step.
+// The cameras are the view, not the scene: they change without commands, and undo leaves them alone.
+
+#include "Project.h"
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include <functional>
+
+namespace strata::ui {
+
+class ProjectDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit ProjectDocument(QObject* parent = nullptr);
+
+    const Project& project() const { return project_; }
+    QUndoStack* undoStack() { return &undo_; }
+    // The file the project is saved to; empty for a new project (or a bundled one, which cannot be written).
+    const QString& path() const { return path_; }
+    bool isModified() const { return !undo_.isClean() || dirtyWithoutUndo_; }
+    // True while reset() announces the new project (every view must take all of it).
+    bool isResetting() const { return resetting_; }
+
+    // Replaces the whole document (open, new, revert, restore): the history starts again, unmodified
+    // unless `modified` (a recovered autosave is unsaved work).
+    void reset(const Project& project, const QString& path, bool modified = false);
+    // The file was written as `path`: the current state is the clean one.
+    void markSaved(const QString& path);
+
+    // One undoable edit: `change` applied to a copy of the project; nothing happens when it changes
+    // nothing. `mergeKey` names what is edited ("density.shelf"): inside a gesture, consecutive edits of
+    // the same key are one undo step.
+    void edit(const QString& text, const std::function<void(Project&)>& change, const QString& mergeKey = {});
+    // A gesture (press ... release) groups its edits; gestures do not nest.
+    void beginGesture();
+    void endGesture();
+
+    // The view's cameras: stored in the project (saved with it) without an undo step.
+    void setCamera(const CameraSettings& camera);
+    void setMaterialCamera(const CameraSettings& camera);
+
+Q_SIGNALS:
+    // After every change of the project, with what it was: an edit, undo, redo, reset.
+    void changed(const strata::Project& before, const strata::Project& after);
+    void modifiedChanged(bool modified);
+    // An edit that would break a cross-field rule was not made; the rule, by JSON path.
+    void editRefused(const QString& message);
+    void pathChanged(const QString& path);
+
+private:
+    friend class ProjectEditCommand;
+    // Sets the project (keeping the current cameras unless `withCameras`) and says so.
+    void apply(const Project& project, bool withCameras);
+
+    Project project_;
+    QString path_;
+    QUndoStack undo_;
+    int gesture_ = 0; // the open gesture's id; 0 when none
+    int nextGesture_ = 1;
+    bool dirtyWithoutUndo_ = false;
+    bool resetting_ = false;
+};
+
+} // namespace strata::ui

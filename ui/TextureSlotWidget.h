@@ -1,0 +1,39 @@
+#pragma once
+// One image slot of a texture set (albedo, normal, height, roughness, AO): a thumbnail, the file name, a
+// "missing" badge with a Locate button when the file is not there, and a drop target for image files.
+
+#include <QWidget>
+
+class QLabel;
+class QPushButton;
+
+namespace strata::ui {
+
+class TextureSlotWidget : public QWidget {
+    Q_OBJECT
+public:
+    TextureSlotWidget(const QString& slotName, QWidget* parent = nullptr);
+    // The slot's file (absolute, or empty) and its thumbnail (null when there is none).
+    void show(const QString& path, const QImage& thumbnail);
+    bool isMissing() const;
+
+Q_SIGNALS:
+    // The user chose a file for the slot (dropped, or located with the file dialog).
+    void fileChosen(const QString& path);
+
+protected:
+    void dragEnterEvent(QDragEnterEvent* e) override;
+    void dropEvent(QDropEvent* e) override;
+
+private:
+    QLabel* thumbnail_;
+    QLabel* file_;
+    QLabel* badge_;
+    QPushButton* locate_;
+    QString path_;
+};
+
+// Whether a dropped file looks like an image the texture loader reads.
+bool isImageFileName(const QString& path);
+
+} // namespace strata::ui

@@ -1,0 +1,205 @@
+#include "TexturesDock.h"
+
+#include "TextureImage.h"
+#include "TriplanarImages.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QListWidget>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+#include <QFileInfo>
+
+#include <cmath>
+
+namespace strata::ui {
+namespace {
+
+const char* const kSlotNames[5] = {"albedo", "normal", "height", "roughness", "ao"};
+
+QString* slotPath(TextureSet& set, int slot)
+{
+    QString* paths[5] = {&set.albedo, &set.normal, &set.height, &set.roughness, &set.ao};
+    return paths[slot];
+}
+
+} // namespace
+
+TexturesDock::TexturesDock(ProjectDocument* doc, std::shared_ptr<render::TextureCache> cache, QWidget* parent)
+    : QDockWidget(tr("Texture Sets"), parent)
+    , doc_(doc)
+    , cache_(std::move(cache))
+{
+    setObjectName(QStringLiteral("dockTextures"));
+    auto* body = new QWidget;
+    auto* layout = new QVBoxLayout(body);
+    sets_ = new QListWidget(body);
+    sets_->setObjectName(QStringLiteral("textureSetList"));
+    sets_->setMaximumHeight(100);
+    layout->addWidget(sets_);
+    ListEditorButtons::Operations ops;
+    ops.noun = tr("texture set");
+    ops.maxCount = kTextureSetList.maxCount;
+    ops.count = [](const Project& p) { return int(p.textureSets.size()); };
+    ops.insert = [](Project& p, int at) {
+        TextureSet set;
+        applyDefaults(textureSetFields(), set);
+        // A unique name: the triplanar slots and panes refer to sets by it.
+        for (int n = int(p.textureSets.size()) + 1;; ++n) {
+            set.name = QStringLiteral("set%1").arg(n);
+            if (std::none_of(p.textureSets.begin(), p.textureSets.end(),
+                             [&](const TextureSet& s) { return s.name == set.name; }))
+                break;
+        }
+        p.textureSets.insert(p.textureSets.begin() + at, set);
+    };
+    ops.remove = [](Project& p, int at) { p.textureSets.erase(p.textureSets.begin() + at); };
+    ops.swap = [](Project& p, int a, int b) {
+        std::swap(p.textureSets[size_t(a)], p.textureSets[size_t(b)]);
+    };
+    auto select = [this](int k) {
+        selected_ = k;
+        refresh(doc_->project());
+    };
+    buttons_ = new ListEditorButtons(
+        doc, ops, [this] { return selected_; }, select, body);
+    layout->addWidget(buttons_);
+    connect(sets_, &QListWidget::currentRowChanged, this, select);
+
+    auto* setBox = new QGroupBox(tr("Selected set"), body);
+    setLayout_ = new QVBoxLayout(setBox);
+    for (int s = 0; s < 5; ++s) {
+        slots_[size_t(s)] = new TextureSlotWidget(QLatin1String(kSlotNames[s]), setBox);
+        setLayout_->addWidget(slots_[size_t(s)]);
+        connect(slots_[size_t(s)], &TextureSlotWidget::fileChosen, this, [this, s](const QString& path) {
+            const int k = selected_;
+            doc_->edit(tr("Set the %1 image of a texture set").arg(QLatin1String(kSlotNames[s])),
+                       [&](Project& p) {
+                           if (k >= 0 && k < int(p.textureSets.size()))
+                               *slotPath(p.textureSets[size_t(k)], s) = path;
+                       });
+        });
+    }
+    layout->addWidget(setBox);
+
+    auto* triBox = new QGroupBox(tr("Triplanar projection"), body);
+    auto* triLayout = new QVBoxLayout(triBox);
+    auto* triForm = new QFormLayout;
+    const char* const projectionLabels[4] = {"x", "y top", "y bottom", "z"};
+    for (int i = 0; i < 4; ++i) {
+        auto* combo = new QComboBox(triBox);
+        combo->setObjectName(QLatin1String(triplanarSlots(Project::defaults().triplanar)[size_t(i)].key));
+        projections_[size_t(i)] = combo;
+        triForm->addRow(QLatin1String(projectionLabels[i]), combo);
+        connect(combo, &QComboBox::textActivated, this, [this, i](const QString& name) {
+            doc_->edit(tr("Assign %1 to a projection").arg(name), [&](Project& p) {
+                QString* slots[4] = {&p.triplanar.x, &p.triplanar.yTop, &p.triplanar.yBottom, &p.triplanar.z};
+                *slots[i] = name;
+            });
+        });
+    }
+    triLayout->addLayout(triForm);
+    triplanar_ = new ParamPanel(doc, triBox);
+    triplanar_->add("triplanar.blendSharpness");
+    triplanar_->add("triplanar.scale");
+    triLayout->addWidget(triplanar_);
+    layout->addWidget(triBox);
+    layout->addStretch(1);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(body);
+    scroll->setWidgetResizable(true);
+    setWidget(scroll);
+}
+
+QImage TexturesDock::thumbnail(const TextureSet& set, int slot) const
+{
+    auto slots = render::textureSlots(set);
+    const render::TextureSlot& s = slots[size_t(slot)];
+    if (s.path->isEmpty() || !cache_ || !loaded_) return {};
+    const QString key = *s.path + QLatin1Char('|') + s.colourSpace;
+    if (auto it = thumbnails_.find(key); it != thumbnails_.end()) return it->second;
+    QString warning;
+    const auto image = cache_->get(*s.path, s.colourSpace, s.channels, warning);
+    if (!image || image->placeholder || image->width <= 0) return {};
+    constexpr int kSide = 38;
+    QImage out(kSide, kSide, QImage::Format_RGB32);
+    const bool colour = slot == 0; // scene-linear: encode for the screen; other maps are data, shown as is
+    auto encode = [colour](float v) {
+        v = std::clamp(v, 0.0f, 1.0f);
+        if (colour) v = v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+        return int(v * 255.0f + 0.5f);
+    };
+    for (int y = 0; y < kSide; ++y)
+        for (int x = 0; x < kSide; ++x) {
+            const int sx = x * image->width / kSide, sy = y * image->height / kSide;
+            const float* p =
+                &image->pixels[(size_t(sy) * size_t(image->width) + size_t(sx)) * size_t(image->channels)];
+            const int r = encode(p[0]), g = encode(image->channels > 1 ? p[1] : p[0]),
+                      b = encode(image->channels > 2 ? p[2] : p[0]);
+            out.setPixel(x, y, qRgb(r, g, b));
+        }
+    thumbnails_[key] = out;
+    return out;
+}
+
+void TexturesDock::texturesLoaded()
+{
+    loaded_ = true;
+    thumbnails_.clear(); // files may have changed since
+    refresh(doc_->project());
+}
+
+void TexturesDock::refresh(const Project& project)
+{
+    const int n = int(project.textureSets.size());
+    selected_ = std::clamp(selected_, n > 0 ? 0 : -1, n - 1);
+    {
+        const QSignalBlocker block(sets_);
+        while (sets_->count() > n) delete sets_->takeItem(sets_->count() - 1);
+        while (sets_->count() < n) sets_->addItem(QString());
+        for (int k = 0; k < n; ++k) {
+            const TextureSet& set = project.textureSets[size_t(k)];
+            bool missing = false;
+            for (const auto& s : render::textureSlots(set))
+                missing = missing || (!s.path->isEmpty() && !QFileInfo::exists(*s.path));
+            sets_->item(k)->setText(missing ? tr("%1  (missing images)").arg(set.name) : set.name);
+            sets_->item(k)->setForeground(missing ? QColor(192, 57, 43) : palette().text().color());
+        }
+        sets_->setCurrentRow(selected_);
+    }
+    if (selected_ != fieldsFor_ || !setFields_) {
+        delete setFields_;
+        setFields_ = nullptr;
+        fieldsFor_ = selected_;
+        if (selected_ >= 0) {
+            setFields_ = new ParamPanel(doc_, widget());
+            auto list = [](auto& p) { return &p.textureSets; };
+            for (const TextureSetField& f : textureSetFields())
+                if (f.type != ParamType::Path)
+                    setFields_->add(bindListField(f, toQString(kTextureSetList.key), selected_, list));
+            setLayout_->insertWidget(0, setFields_);
+        }
+    }
+    if (setFields_) setFields_->refresh(project);
+    for (int s = 0; s < 5; ++s) {
+        slots_[size_t(s)]->setEnabled(selected_ >= 0);
+        if (selected_ < 0) continue;
+        TextureSet set = project.textureSets[size_t(selected_)];
+        slots_[size_t(s)]->show(*slotPath(set, s), thumbnail(set, s));
+    }
+    const auto slots = triplanarSlots(project.triplanar);
+    for (int i = 0; i < 4; ++i) {
+        QComboBox* combo = projections_[size_t(i)];
+        const QSignalBlocker block(combo);
+        combo->clear();
+        for (const TextureSet& set : project.textureSets) combo->addItem(set.name);
+        if (combo->findText(*slots[size_t(i)].setName) < 0) combo->addItem(*slots[size_t(i)].setName);
+        combo->setCurrentText(*slots[size_t(i)].setName);
+    }
+    triplanar_->refresh(project);
+    buttons_->refresh(project);
+}
+
+} // namespace strata::ui
