@@ -133,7 +133,6 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
     overlay_->setObjectName(QStringLiteral("viewportOverlay"));
     overlay_->setStyleSheet(QStringLiteral(
         "background: rgba(0, 0, 0, 140); color: white; padding: 3px 6px; font-family: monospace"));
-    overlay_->move(8, 8);
     overlay_->setAttribute(Qt::WA_TransparentForMouseEvents);
     connect(viewport_, &TerrainViewport::frameDrawn, this, [this] { updateOverlay(); });
 
@@ -243,6 +242,10 @@ void MainWindow::createDocks()
     pillars_->raise();
     material_->raise();
     lighting_->raise();
+    // The parameters get the room first; the top view and the sun widget need less.
+    resizeDocks({density_, pillars_}, {520, 380}, Qt::Vertical);
+    resizeDocks({material_, lighting_}, {480, 420}, Qt::Vertical);
+    resizeDocks({density_, material_}, {400, 400}, Qt::Horizontal);
     connect(material_, &MaterialDock::presetChosen, this, &MainWindow::applyMaterialPreset);
 }
 
@@ -816,6 +819,8 @@ void MainWindow::updateOverlay()
             .arg(locale.toString(qulonglong(triangles_)))
             .arg(lastRebuild_.isEmpty() ? tr("-") : lastRebuild_));
     overlay_->adjustSize();
+    // Bottom left: the top left is where the material view labels its first pane.
+    overlay_->move(8, viewport_->height() - overlay_->height() - 8);
 }
 
 QString MainWindow::meshStatus() const

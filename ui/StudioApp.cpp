@@ -3,9 +3,13 @@
 #include "MainWindow.h"
 
 #include <QApplication>
+#include <QGuiApplication>
+#include <QScreen>
+#include <QSettings>
 #include <QSurfaceFormat>
 #include <QTimer>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace strata::ui {
@@ -37,7 +41,12 @@ int runStudio(int& argc, char** argv, const QString& projectPath)
     QApplication::setApplicationName(QStringLiteral("Strata"));
     QApplication::setOrganizationName(QStringLiteral("Strata"));
     MainWindow window;
-    window.resize(1280, 800);
+    // A first start opens on most of the screen (the docks need room); later starts restore the last size.
+    if (!QSettings().contains(QStringLiteral("window/geometry"))) {
+        const QRect screen = QGuiApplication::primaryScreen()->availableGeometry();
+        window.resize(std::min(1920, std::max(1024, int(screen.width() * 0.92))),
+                      std::min(1200, std::max(700, int(screen.height() * 0.92))));
+    }
     window.show();
     window.openProject(projectPath.isEmpty() ? QString::fromLatin1(kBundledDefaultProject) : projectPath);
     // A studio that did not exit cleanly left its autosave: offer it once the window is up.

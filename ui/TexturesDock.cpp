@@ -8,6 +8,7 @@
 #include <QGroupBox>
 #include <QListWidget>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QVBoxLayout>
 
 #include <QFileInfo>
@@ -110,6 +111,9 @@ TexturesDock::TexturesDock(ProjectDocument* doc, std::shared_ptr<render::Texture
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(body);
     scroll->setWidgetResizable(true);
+    // No sideways scrolling: the dock is as wide as the form needs.
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(body->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4);
     setWidget(scroll);
 }
 
