@@ -254,6 +254,14 @@ std::span<const TextureSetField> textureSetFields()
         STRATA_TEXT(TextureSet, Path, "ao", ao, "", "optional ambient occlusion map (raw)"),
         STRATA_TEXT(TextureSet, String, "albedoColourSpace", albedoColourSpace, "sRGB - Texture",
                     "OCIO colour space of the albedo image"),
+        STRATA_TEXT(TextureSet, String, "normalColourSpace", normalColourSpace, "Raw",
+                    "OCIO colour space of the normal map (Raw: data, not converted)"),
+        STRATA_TEXT(TextureSet, String, "heightColourSpace", heightColourSpace, "Raw",
+                    "OCIO colour space of the height map"),
+        STRATA_TEXT(TextureSet, String, "roughnessColourSpace", roughnessColourSpace, "Raw",
+                    "OCIO colour space of the roughness map"),
+        STRATA_TEXT(TextureSet, String, "aoColourSpace", aoColourSpace, "Raw",
+                    "OCIO colour space of the ambient occlusion map"),
     };
     return table;
 }

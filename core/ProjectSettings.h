@@ -65,7 +65,13 @@ struct TextureSet {
     QString height;
     QString roughness;
     QString ao;
+    // The OCIO colour space of each image: the albedo a colour (sRGB by default), the other maps data
+    // ("Raw": read as they are), unless a set says otherwise.
     QString albedoColourSpace{};
+    QString normalColourSpace{};
+    QString heightColourSpace{};
+    QString roughnessColourSpace{};
+    QString aoColourSpace{};
     QJsonObject extra;
     bool operator==(const TextureSet&) const = default;
 };

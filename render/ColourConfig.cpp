@@ -65,6 +65,14 @@ std::vector<std::string> ColourConfig::views(const std::string& display) const
     return out;
 }
 
+std::vector<std::string> ColourConfig::colourSpaces() const
+{
+    std::vector<std::string> out;
+    for (int i = 0; i < config_->getNumColorSpaces(); ++i)
+        out.emplace_back(config_->getColorSpaceNameByIndex(i));
+    return out;
+}
+
 bool ColourConfig::applyCpu(const std::string& display, const std::string& view, float* rgba, size_t pixels,
                             std::string& error) const
 {

@@ -25,6 +25,8 @@ public:
     const std::string& source() const { return source_; } // a path, or "bundled"
     std::vector<std::string> displays() const;
     std::vector<std::string> views(const std::string& display) const;
+    // Every colour space of the config, in its order (what a texture slot may be declared in).
+    std::vector<std::string> colourSpaces() const;
 
     // Applies the display/view transform from scene_linear to RGBA pixels on the CPU (the reference the
     // GPU pass is tested against); false with `error` when the display or view does not exist.

@@ -4,10 +4,11 @@ namespace strata::render {
 
 std::array<TextureSlot, 5> textureSlots(const TextureSet& set)
 {
-    const QString raw = QStringLiteral("Raw");
-    return {TextureSlot{&set.albedo, set.albedoColourSpace, 4}, TextureSlot{&set.normal, raw, 3},
-            TextureSlot{&set.height, raw, 1}, TextureSlot{&set.roughness, raw, 1},
-            TextureSlot{&set.ao, raw, 1}};
+    return {TextureSlot{&set.albedo, set.albedoColourSpace, 4},
+            TextureSlot{&set.normal, set.normalColourSpace, 3},
+            TextureSlot{&set.height, set.heightColourSpace, 1},
+            TextureSlot{&set.roughness, set.roughnessColourSpace, 1},
+            TextureSlot{&set.ao, set.aoColourSpace, 1}};
 }
 
 ProjectionImages loadSetImages(const Project& project, const QString& setName, TextureCache& cache,

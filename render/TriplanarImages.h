@@ -11,7 +11,8 @@
 
 namespace strata::render {
 
-// How each image of a texture set is read: albedo in its declared colour space, every other map as data.
+// How each image of a texture set is read: each in the colour space the set declares for it (the albedo
+// sRGB by default, every other map Raw data).
 struct TextureSlot {
     const QString* path;
     QString colourSpace;

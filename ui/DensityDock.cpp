@@ -50,7 +50,8 @@ DensityDock::DensityDock(ProjectDocument* doc, QWidget* parent)
     scroll->setWidgetResizable(true);
     // No sideways scrolling: the dock is as wide as the form needs.
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(body->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4);
+    scroll->setMinimumWidth(body->minimumSizeHint().width() +
+                            scroll->verticalScrollBar()->sizeHint().width() + 4);
     setWidget(scroll);
 }
 
@@ -69,7 +70,7 @@ void DensityDock::refresh(const Project& project)
                          .arg(g.blocksZ)
                          .arg(g.voxelsPerBlock)
                          .arg(voxels)
-                         .arg(mib, 0, 'f', mib < 10 ? 1 : 0)
+                         .arg(mib, 0, 'f', mib < 100 ? 1 : 0)
                          .arg(over ? tr(" - over the %1 GiB budget: not meshed")
                                          .arg(kGridMemoryBudgetBytes / (1024.0 * 1024 * 1024), 0, 'f', 0)
                                    : QString()));

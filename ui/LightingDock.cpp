@@ -72,7 +72,8 @@ LightingDock::LightingDock(ProjectDocument* doc, std::shared_ptr<const render::C
     scroll->setWidgetResizable(true);
     // No sideways scrolling: the dock is as wide as the form needs.
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(body->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4);
+    scroll->setMinimumWidth(body->minimumSizeHint().width() +
+                            scroll->verticalScrollBar()->sizeHint().width() + 4);
     setWidget(scroll);
 }
 

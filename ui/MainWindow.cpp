@@ -225,7 +225,7 @@ void MainWindow::createDocks()
     pillars_ = new PillarsDock(doc_, this);
     octaves_ = new OctavesDock(doc_, this);
     material_ = new MaterialDock(doc_, this);
-    texturesDock_ = new TexturesDock(doc_, textureCache_, this);
+    texturesDock_ = new TexturesDock(doc_, textureCache_, colourConfig_, this);
     lighting_ = new LightingDock(doc_, colourConfig_, this);
     auto* history = new QDockWidget(tr("Undo History"), this);
     history->setObjectName(QStringLiteral("dockUndoHistory"));

@@ -85,7 +85,8 @@ MaterialDock::MaterialDock(ProjectDocument* doc, QWidget* parent)
     scroll->setWidgetResizable(true);
     // No sideways scrolling: the dock is as wide as the form needs.
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(body->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4);
+    scroll->setMinimumWidth(body->minimumSizeHint().width() +
+                            scroll->verticalScrollBar()->sizeHint().width() + 4);
     setWidget(scroll);
 }
 

@@ -188,7 +188,7 @@ void ParamEditor::contextMenuEvent(QContextMenuEvent* e)
     QMenu menu(this);
     QAction* reset = menu.addAction(tr("Reset to Default (%1)").arg(formatValue(binding_.defaultValue)));
     reset->setObjectName(QStringLiteral("actionReset"));
-    if (menu.exec(e->globalPos()) == reset) commit(binding_.defaultValue);
+    if (menu.exec(e->globalPos()) == reset) resetToDefault();
 }
 
 } // namespace strata::ui

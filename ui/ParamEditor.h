@@ -47,6 +47,8 @@ public:
     const ParamBinding& binding() const { return binding_; }
     // Shows the project's value (without editing it).
     void refresh(const Project& project);
+    // The table's default, as one undoable edit (the context menu's "Reset to Default").
+    void resetToDefault() { commit(binding_.defaultValue); }
 
 protected:
     void contextMenuEvent(QContextMenuEvent* e) override;

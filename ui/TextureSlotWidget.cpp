@@ -1,5 +1,6 @@
 #include "TextureSlotWidget.h"
 
+#include <QComboBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
@@ -35,6 +36,11 @@ TextureSlotWidget::TextureSlotWidget(const QString& slotName, QWidget* parent)
     file_ = new QLabel(this);
     file_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(file_, 1);
+    colourSpace_ = new QComboBox(this);
+    colourSpace_->setObjectName(QStringLiteral("colourSpace"));
+    colourSpace_->setToolTip(tr("The OCIO colour space the image is read in (Raw: data, not converted)"));
+    layout->addWidget(colourSpace_);
+    connect(colourSpace_, &QComboBox::textActivated, this, &TextureSlotWidget::colourSpaceChosen);
     badge_ = new QLabel(tr("missing"), this);
     badge_->setObjectName(QStringLiteral("missingBadge"));
     badge_->setStyleSheet(
@@ -52,8 +58,24 @@ TextureSlotWidget::TextureSlotWidget(const QString& slotName, QWidget* parent)
     setToolTip(tr("Drop an image file here to use it for %1").arg(slotName));
 }
 
-void TextureSlotWidget::show(const QString& path, const QImage& thumbnail)
+void TextureSlotWidget::setColourSpaces(const QStringList& names)
 {
+    const QSignalBlocker block(colourSpace_);
+    const QString current = colourSpace_->currentText();
+    colourSpace_->clear();
+    colourSpace_->addItems(names);
+    colourSpace_->setCurrentText(current);
+}
+
+void TextureSlotWidget::show(const QString& path, const QString& colourSpace, const QImage& thumbnail)
+{
+    {
+        const QSignalBlocker block(colourSpace_);
+        // A name the config lacks stays visible (the loader reports it), so nothing is changed behind the
+        // back.
+        if (colourSpace_->findText(colourSpace) < 0) colourSpace_->addItem(colourSpace);
+        colourSpace_->setCurrentText(colourSpace);
+    }
     path_ = path;
     file_->setText(path.isEmpty() ? tr("(none)") : QFileInfo(path).fileName());
     file_->setToolTip(path);

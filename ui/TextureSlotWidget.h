@@ -4,6 +4,7 @@
 
 #include <QWidget>
 
+class QComboBox;
 class QLabel;
 class QPushButton;
 
@@ -13,13 +14,16 @@ class TextureSlotWidget : public QWidget {
     Q_OBJECT
 public:
     TextureSlotWidget(const QString& slotName, QWidget* parent = nullptr);
-    // The slot's file (absolute, or empty) and its thumbnail (null when there is none).
-    void show(const QString& path, const QImage& thumbnail);
+    // The colour spaces a slot may be declared in (the OCIO config's).
+    void setColourSpaces(const QStringList& names);
+    // The slot's file (absolute, or empty), its colour space and its thumbnail (null when there is none).
+    void show(const QString& path, const QString& colourSpace, const QImage& thumbnail);
     bool isMissing() const;
 
 Q_SIGNALS:
     // The user chose a file for the slot (dropped, or located with the file dialog).
     void fileChosen(const QString& path);
+    void colourSpaceChosen(const QString& name);
 
 protected:
     void dragEnterEvent(QDragEnterEvent* e) override;
@@ -30,6 +34,7 @@ private:
     QLabel* file_;
     QLabel* badge_;
     QPushButton* locate_;
+    QComboBox* colourSpace_;
     QString path_;
 };
 

@@ -1,5 +1,6 @@
 #include "TexturesDock.h"
 
+#include "ColourConfig.h"
 #include "TextureImage.h"
 #include "TriplanarImages.h"
 
@@ -26,13 +27,25 @@ QString* slotPath(TextureSet& set, int slot)
     return paths[slot];
 }
 
+QString* slotColourSpace(TextureSet& set, int slot)
+{
+    QString* spaces[5] = {&set.albedoColourSpace, &set.normalColourSpace, &set.heightColourSpace,
+                          &set.roughnessColourSpace, &set.aoColourSpace};
+    return spaces[slot];
+}
+
 } // namespace
 
-TexturesDock::TexturesDock(ProjectDocument* doc, std::shared_ptr<render::TextureCache> cache, QWidget* parent)
+TexturesDock::TexturesDock(ProjectDocument* doc, std::shared_ptr<render::TextureCache> cache,
+                           std::shared_ptr<const render::ColourConfig> colour, QWidget* parent)
     : QDockWidget(tr("Texture Sets"), parent)
     , doc_(doc)
     , cache_(std::move(cache))
+    , colour_(std::move(colour))
 {
+    QStringList spaces;
+    if (colour_)
+        for (const std::string& c : colour_->colourSpaces()) spaces << QString::fromStdString(c);
     setObjectName(QStringLiteral("dockTextures"));
     auto* body = new QWidget;
     auto* layout = new QVBoxLayout(body);
@@ -73,7 +86,17 @@ TexturesDock::TexturesDock(ProjectDocument* doc, std::shared_ptr<render::Texture
     setLayout_ = new QVBoxLayout(setBox);
     for (int s = 0; s < 5; ++s) {
         slots_[size_t(s)] = new TextureSlotWidget(QLatin1String(kSlotNames[s]), setBox);
+        slots_[size_t(s)]->setColourSpaces(spaces);
         setLayout_->addWidget(slots_[size_t(s)]);
+        connect(slots_[size_t(s)], &TextureSlotWidget::colourSpaceChosen, this,
+                [this, s](const QString& name) {
+                    const int k = selected_;
+                    doc_->edit(tr("Set the colour space of a %1 image").arg(QLatin1String(kSlotNames[s])),
+                               [&](Project& p) {
+                                   if (k >= 0 && k < int(p.textureSets.size()))
+                                       *slotColourSpace(p.textureSets[size_t(k)], s) = name;
+                               });
+                });
         connect(slots_[size_t(s)], &TextureSlotWidget::fileChosen, this, [this, s](const QString& path) {
             const int k = selected_;
             doc_->edit(tr("Set the %1 image of a texture set").arg(QLatin1String(kSlotNames[s])),
@@ -113,36 +136,44 @@ TexturesDock::TexturesDock(ProjectDocument* doc, std::shared_ptr<render::Texture
     scroll->setWidgetResizable(true);
     // No sideways scrolling: the dock is as wide as the form needs.
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(body->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 4);
+    scroll->setMinimumWidth(body->minimumSizeHint().width() +
+                            scroll->verticalScrollBar()->sizeHint().width() + 4);
     setWidget(scroll);
 }
 
-QImage TexturesDock::thumbnail(const TextureSet& set, int slot) const
+QImage TexturesDock::thumbnail(const TextureSet& set, int slot, const ColourSettings& view) const
 {
     auto slots = render::textureSlots(set);
     const render::TextureSlot& s = slots[size_t(slot)];
     if (s.path->isEmpty() || !cache_ || !loaded_) return {};
-    const QString key = *s.path + QLatin1Char('|') + s.colourSpace;
+    const QString key = *s.path + QLatin1Char('|') + s.colourSpace + QLatin1Char('|') + view.display +
+                        QLatin1Char('|') + view.view;
     if (auto it = thumbnails_.find(key); it != thumbnails_.end()) return it->second;
     QString warning;
     const auto image = cache_->get(*s.path, s.colourSpace, s.channels, warning);
     if (!image || image->placeholder || image->width <= 0) return {};
     constexpr int kSide = 38;
-    QImage out(kSide, kSide, QImage::Format_RGB32);
-    const bool colour = slot == 0; // scene-linear: encode for the screen; other maps are data, shown as is
-    auto encode = [colour](float v) {
-        v = std::clamp(v, 0.0f, 1.0f);
-        if (colour) v = v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-        return int(v * 255.0f + 0.5f);
-    };
+    std::vector<float> rgba(size_t(kSide) * kSide * 4, 1.0f);
     for (int y = 0; y < kSide; ++y)
         for (int x = 0; x < kSide; ++x) {
             const int sx = x * image->width / kSide, sy = y * image->height / kSide;
             const float* p =
                 &image->pixels[(size_t(sy) * size_t(image->width) + size_t(sx)) * size_t(image->channels)];
-            const int r = encode(p[0]), g = encode(image->channels > 1 ? p[1] : p[0]),
-                      b = encode(image->channels > 2 ? p[2] : p[0]);
-            out.setPixel(x, y, qRgb(r, g, b));
+            float* o = &rgba[(size_t(y) * kSide + size_t(x)) * 4];
+            for (int c = 0; c < 3; ++c) o[c] = p[std::min(c, image->channels - 1)];
+        }
+    // A colour image (scene-linear once loaded) through the project's view transform, as the viewport
+    // shows it; data maps as their values.
+    std::string error;
+    if (slot == 0 && colour_)
+        colour_->applyCpu(view.display.toStdString(), view.view.toStdString(), rgba.data(), rgba.size() / 4,
+                          error);
+    QImage out(kSide, kSide, QImage::Format_RGB32);
+    auto byte = [](float v) { return int(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
+    for (int y = 0; y < kSide; ++y)
+        for (int x = 0; x < kSide; ++x) {
+            const float* o = &rgba[(size_t(y) * kSide + size_t(x)) * 4];
+            out.setPixel(x, y, qRgb(byte(o[0]), byte(o[1]), byte(o[2])));
         }
     thumbnails_[key] = out;
     return out;
@@ -180,8 +211,9 @@ void TexturesDock::refresh(const Project& project)
         if (selected_ >= 0) {
             setFields_ = new ParamPanel(doc_, widget());
             auto list = [](auto& p) { return &p.textureSets; };
+            // The set's name here; its images and their colour spaces are the slots below.
             for (const TextureSetField& f : textureSetFields())
-                if (f.type != ParamType::Path)
+                if (f.key == "name")
                     setFields_->add(bindListField(f, toQString(kTextureSetList.key), selected_, list));
             setLayout_->insertWidget(0, setFields_);
         }
@@ -191,7 +223,8 @@ void TexturesDock::refresh(const Project& project)
         slots_[size_t(s)]->setEnabled(selected_ >= 0);
         if (selected_ < 0) continue;
         TextureSet set = project.textureSets[size_t(selected_)];
-        slots_[size_t(s)]->show(*slotPath(set, s), thumbnail(set, s));
+        slots_[size_t(s)]->show(*slotPath(set, s), *slotColourSpace(set, s),
+                                thumbnail(set, s, project.colour));
     }
     const auto slots = triplanarSlots(project.triplanar);
     for (int i = 0; i < 4; ++i) {

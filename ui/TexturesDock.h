@@ -20,8 +20,9 @@ class QListWidget;
 class QVBoxLayout;
 
 namespace strata::render {
+class ColourConfig;
 class TextureCache;
-}
+} // namespace strata::render
 
 namespace strata::ui {
 
@@ -29,7 +30,7 @@ class TexturesDock : public QDockWidget {
     Q_OBJECT
 public:
     TexturesDock(ProjectDocument* doc, std::shared_ptr<render::TextureCache> cache,
-                 QWidget* parent = nullptr);
+                 std::shared_ptr<const render::ColourConfig> colour, QWidget* parent = nullptr);
     void refresh(const Project& project);
     // After the texture loader filled the cache: thumbnails can be made without reading files.
     void texturesLoaded();
@@ -37,10 +38,11 @@ public:
     TextureSlotWidget* slot(int index) const { return slots_[size_t(index)]; }
 
 private:
-    QImage thumbnail(const TextureSet& set, int slot) const;
+    QImage thumbnail(const TextureSet& set, int slot, const ColourSettings& view) const;
 
     ProjectDocument* doc_;
     std::shared_ptr<render::TextureCache> cache_;
+    std::shared_ptr<const render::ColourConfig> colour_;
     QListWidget* sets_;
     ListEditorButtons* buttons_;
     ParamPanel* setFields_ = nullptr;

@@ -1,6 +1,7 @@
 // Project files: round trips, unknown keys, versions, every kind of bad input, atomic saves.
 
 #include "ProjectFile.h"
+#include "ParamTable.h"
 
 #include <QDir>
 #include <QFile>
@@ -75,14 +76,15 @@ TEST(ProjectFile, SaveAndLoadRoundTripsEveryField)
     p.density.octaves[1].target = NoiseTarget::Density;
     p.camera.target = {0.5f, -1.0f, 2.0f};
     p.view.debug = DebugView::Normals;
-    p.textureSets.push_back({"rock",
-                             dir.filePath("tex/rock_albedo.png"),
-                             dir.filePath("tex/rock_normal.png"),
-                             dir.filePath("tex/rock_height.exr"),
-                             {},
-                             {},
-                             "sRGB",
-                             {}});
+    TextureSet rock;
+    applyDefaults(textureSetFields(), rock);
+    rock.name = "rock";
+    rock.albedo = dir.filePath("tex/rock_albedo.png");
+    rock.normal = dir.filePath("tex/rock_normal.png");
+    rock.height = dir.filePath("tex/rock_height.exr");
+    rock.albedoColourSpace = "sRGB";
+    rock.heightColourSpace = "Linear Rec.709"; // any slot may declare its colour space
+    p.textureSets.push_back(rock);
     const QString path = dir.filePath("p.strata.json");
     ASSERT_EQ(saveProject(p, path), std::nullopt);
     const ProjectLoad r = loadProject(path);

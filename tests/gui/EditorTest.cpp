@@ -16,6 +16,7 @@
 #include "TexturesDock.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -125,6 +126,29 @@ private Q_SLOTS:
         QCOMPARE(w.project().density.radius, 0.45f);
     }
 
+    void parameterRowsExplainThemselvesAndReset()
+    {
+        MainWindow w;
+        openAndWait(w, kCascades);
+        auto* shelf = w.findChild<strata::ui::ParamEditor*>(QStringLiteral("density.shelf"));
+        QVERIFY(shelf);
+        QVERIFY2(shelf->toolTip().contains(QLatin1String("default 5")) &&
+                     shelf->toolTip().contains(QLatin1String("range")),
+                 qPrintable(shelf->toolTip()));
+        spinBoxOf(w, "density.shelf")->setValue(2.0);
+        QCOMPARE(w.project().density.shelf, 2.0f);
+        shelf->resetToDefault();
+        QCOMPARE(w.project().density.shelf, 5.0f);
+        // Rows of other presets are hidden; the grid says what it will need.
+        auto* radius = w.findChild<strata::ui::ParamEditor*>(QStringLiteral("density.radius"));
+        QVERIFY(radius && !radius->isVisibleTo(&w));
+        auto* memory = w.findChild<QLabel*>(QStringLiteral("gridMemory"));
+        QVERIFY(memory);
+        QVERIFY2(memory->text().contains(QLatin1String("31.5 MiB")), qPrintable(memory->text()));
+        spinBoxOf(w, "grid.voxelsPerBlock")->setValue(64);
+        QVERIFY2(memory->text().contains(QLatin1String("64^3")), qPrintable(memory->text()));
+    }
+
     void anEditThatBreaksARuleIsRefusedAndSaysWhy()
     {
         MainWindow w;
@@ -195,6 +219,16 @@ private Q_SLOTS:
         openAndWait(again, path);
         QCOMPARE(again.project(), edited);
         QVERIFY(again.recentFiles().contains(QFileInfo(path).absoluteFilePath()));
+        // Open Recent forgets files that are gone.
+        {
+            QTemporaryDir gone;
+            const QString vanished = copyProject(gone, kSphere);
+            QVERIFY(again.openProject(vanished));
+            QVERIFY(again.recentFiles().contains(QFileInfo(vanished).absoluteFilePath()));
+        }
+        QVERIFY(!again.recentFiles().contains(QFileInfo(QStringLiteral("x")).absoluteFilePath()));
+        for (const QString& f : again.recentFiles()) QVERIFY2(QFileInfo::exists(f), qPrintable(f));
+        QVERIFY(again.openProject(path));
         // Revert goes back to the file.
         spinBoxOf(again, "density.radius")->setValue(0.3);
         again.setSavePrompt([](const QString&) { return QMessageBox::Yes; });
@@ -230,6 +264,13 @@ private Q_SLOTS:
         QCOMPARE(w.project().textureSets[size_t(brick)].albedo, rock);
         QVERIFY(!albedo->isMissing());
         QVERIFY(!badge->isVisible());
+        // Each slot has its colour space, from the OCIO config's list.
+        auto* space = dock->slot(2)->findChild<QComboBox*>(QStringLiteral("colourSpace"));
+        QVERIFY(space);
+        QCOMPARE(space->currentText(), QStringLiteral("Raw"));
+        QVERIFY(space->findText(QStringLiteral("ACEScg")) >= 0);
+        Q_EMIT dock->slot(2)->colourSpaceChosen(QStringLiteral("Linear Rec.709"));
+        QCOMPARE(w.project().textureSets[size_t(brick)].heightColourSpace, QStringLiteral("Linear Rec.709"));
     }
 
     void closingWithUnsavedChangesAsksFirst()
