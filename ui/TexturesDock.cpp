@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -84,6 +85,30 @@ TexturesDock::TexturesDock(ProjectDocument* doc, std::shared_ptr<render::Texture
 
     auto* setBox = new QGroupBox(tr("Selected set"), body);
     setLayout_ = new QVBoxLayout(setBox);
+    auto* nameRow = new QFormLayout;
+    name_ = new QLineEdit(setBox);
+    name_->setObjectName(QStringLiteral("textureSetName"));
+    name_->setToolTip(
+        tr("Renaming a set renames it wherever it is used (triplanar projections, material panes)"));
+    nameRow->addRow(tr("name"), name_);
+    setLayout_->addLayout(nameRow);
+    connect(name_, &QLineEdit::editingFinished, this, [this] {
+        const int k = selected_;
+        const QString to = name_->text().trimmed();
+        if (k < 0 || k >= int(doc_->project().textureSets.size())) return;
+        const QString from = doc_->project().textureSets[size_t(k)].name;
+        if (to == from) return;
+        // One edit: the set and every reference to it, so nothing is left pointing at the old name. An
+        // empty or taken name is refused by the project's rules, and the field shows the name again.
+        doc_->edit(tr("Rename texture set %1 to %2").arg(from, to), [&](Project& p) {
+            p.textureSets[size_t(k)].name = to;
+            for (QString* slot : {&p.triplanar.x, &p.triplanar.yTop, &p.triplanar.yBottom, &p.triplanar.z})
+                if (*slot == from) *slot = to;
+            for (MaterialPane& pane : p.materials.panes)
+                if (pane.textureSet == from) pane.textureSet = to;
+        });
+        name_->setText(doc_->project().textureSets[size_t(k)].name);
+    });
     for (int s = 0; s < 5; ++s) {
         slots_[size_t(s)] = new TextureSlotWidget(QLatin1String(kSlotNames[s]), setBox);
         slots_[size_t(s)]->setColourSpaces(spaces);
@@ -204,21 +229,8 @@ void TexturesDock::refresh(const Project& project)
         }
         sets_->setCurrentRow(selected_);
     }
-    if (selected_ != fieldsFor_ || !setFields_) {
-        delete setFields_;
-        setFields_ = nullptr;
-        fieldsFor_ = selected_;
-        if (selected_ >= 0) {
-            setFields_ = new ParamPanel(doc_, widget());
-            auto list = [](auto& p) { return &p.textureSets; };
-            // The set's name here; its images and their colour spaces are the slots below.
-            for (const TextureSetField& f : textureSetFields())
-                if (f.key == "name")
-                    setFields_->add(bindListField(f, toQString(kTextureSetList.key), selected_, list));
-            setLayout_->insertWidget(0, setFields_);
-        }
-    }
-    if (setFields_) setFields_->refresh(project);
+    name_->setEnabled(selected_ >= 0);
+    if (selected_ >= 0 && !name_->hasFocus()) name_->setText(project.textureSets[size_t(selected_)].name);
     for (int s = 0; s < 5; ++s) {
         slots_[size_t(s)]->setEnabled(selected_ >= 0);
         if (selected_ < 0) continue;

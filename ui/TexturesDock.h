@@ -16,6 +16,7 @@
 #include <memory>
 
 class QComboBox;
+class QLineEdit;
 class QListWidget;
 class QVBoxLayout;
 
@@ -45,8 +46,7 @@ private:
     std::shared_ptr<const render::ColourConfig> colour_;
     QListWidget* sets_;
     ListEditorButtons* buttons_;
-    ParamPanel* setFields_ = nullptr;
-    int fieldsFor_ = -2;
+    QLineEdit* name_;
     int selected_ = 0;
     QVBoxLayout* setLayout_;
     std::array<TextureSlotWidget*, 5> slots_{};

@@ -22,6 +22,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMimeData>
 #include <QPushButton>
@@ -264,6 +265,18 @@ private Q_SLOTS:
         QCOMPARE(w.project().textureSets[size_t(brick)].albedo, rock);
         QVERIFY(!albedo->isMissing());
         QVERIFY(!badge->isVisible());
+        // Renaming the set renames it where it is used.
+        auto* name = dock->findChild<QLineEdit*>(QStringLiteral("textureSetName"));
+        QVERIFY(name);
+        QCOMPARE(name->text(), QStringLiteral("brick"));
+        name->setText(QStringLiteral("bricks"));
+        Q_EMIT name->editingFinished();
+        QCOMPARE(w.project().textureSets[size_t(brick)].name, QStringLiteral("bricks"));
+        QCOMPARE(w.project().materials.panes[0].textureSet, QStringLiteral("bricks"));
+        name->setText(QStringLiteral("rock")); // taken: refused, and said
+        Q_EMIT name->editingFinished();
+        QCOMPARE(w.project().textureSets[size_t(brick)].name, QStringLiteral("bricks"));
+        QVERIFY2(w.notice().contains(QLatin1String("is used twice")), qPrintable(w.notice()));
         // Each slot has its colour space, from the OCIO config's list.
         auto* space = dock->slot(2)->findChild<QComboBox*>(QStringLiteral("colourSpace"));
         QVERIFY(space);
