@@ -78,6 +78,8 @@ MaterialDock::MaterialDock(ProjectDocument* doc, QWidget* parent)
         },
         paneBox);
     paneLayout_->addWidget(buttons_);
+    fields_ = std::make_unique<ElementFields>(doc, paneLayout_, materialPaneFields(), kMaterialPaneList,
+                                              [](auto& p) { return &p.materials.panes; });
     layout->addWidget(paneBox);
     layout->addStretch(1);
     auto* scroll = new QScrollArea(this);
@@ -104,19 +106,7 @@ void MaterialDock::refresh(const Project& project)
             panes_->setItemText(k, tr("Pane %1: %2").arg(k + 1).arg(materialPaneLabel(panes[size_t(k)])));
         panes_->setCurrentIndex(selected_);
     }
-    if (selected_ != fieldsFor_ || !fields_) {
-        delete fields_;
-        fields_ = nullptr;
-        fieldsFor_ = selected_;
-        if (selected_ >= 0) {
-            fields_ = new ParamPanel(doc_, widget());
-            auto list = [](auto& p) { return &p.materials.panes; };
-            for (const MaterialPaneField& f : materialPaneFields())
-                fields_->add(bindListField(f, toQString(kMaterialPaneList.key), selected_, list));
-            paneLayout_->addWidget(fields_);
-        }
-    }
-    if (fields_) fields_->refresh(project);
+    fields_->show(selected_, project);
     buttons_->refresh(project);
 }
 

@@ -9,6 +9,8 @@
 
 #include <QDockWidget>
 
+#include <memory>
+
 class QComboBox;
 class QVBoxLayout;
 
@@ -31,8 +33,7 @@ private:
     ParamPanel* view_;
     QComboBox* panes_;
     ListEditorButtons* buttons_;
-    ParamPanel* fields_ = nullptr;
-    int fieldsFor_ = -2;
+    std::unique_ptr<ElementFields> fields_;
     int selected_ = 0;
     QVBoxLayout* paneLayout_;
 };

@@ -46,6 +46,8 @@ OctavesDock::OctavesDock(ProjectDocument* doc, QWidget* parent)
         doc, ops, [this] { return selected_; }, select, body);
     layout_->addWidget(buttons_);
     connect(table_, &QTableWidget::currentCellChanged, this, [select](int row) { select(row); });
+    fields_ = std::make_unique<ElementFields>(doc, layout_, octaveFields(), kOctaveList,
+                                              [](auto& p) { return &p.density.octaves; });
     setWidget(body);
 }
 
@@ -70,19 +72,7 @@ void OctavesDock::refresh(const Project& project)
         if (selected_ >= 0) table_->setCurrentCell(selected_, 0);
     }
     plot_->setOctaves(octaves, selected_);
-    if (selected_ != fieldsFor_ || !fields_) {
-        delete fields_;
-        fields_ = nullptr;
-        fieldsFor_ = selected_;
-        if (selected_ >= 0) {
-            fields_ = new ParamPanel(doc_, widget());
-            auto list = [](auto& p) { return &p.density.octaves; };
-            for (const OctaveField& f : octaveFields())
-                fields_->add(bindListField(f, toQString(kOctaveList.key), selected_, list));
-            layout_->addWidget(fields_);
-        }
-    }
-    if (fields_) fields_->refresh(project);
+    fields_->show(selected_, project);
     buttons_->refresh(project);
 }
 

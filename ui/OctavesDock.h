@@ -8,6 +8,8 @@
 
 #include <QDockWidget>
 
+#include <memory>
+
 class QTableWidget;
 class QVBoxLayout;
 
@@ -25,8 +27,7 @@ private:
     QTableWidget* table_;
     SpectrumPlot* plot_;
     ListEditorButtons* buttons_;
-    ParamPanel* fields_ = nullptr;
-    int fieldsFor_ = -2;
+    std::unique_ptr<ElementFields> fields_;
     int selected_ = -1;
     QVBoxLayout* layout_;
 };

@@ -1,5 +1,6 @@
 #include "ParamPanel.h"
 
+#include <QBoxLayout>
 #include <QFormLayout>
 #include <QLabel>
 
@@ -48,6 +49,21 @@ void ParamPanel::refresh(const Project& project)
         r.editor->refresh(project);
         form_->setRowVisible(r.editor, (r.presets & active) != 0);
     }
+}
+
+void ElementFields::show(int index, const Project& project)
+{
+    if (index != index_ || (!panel_ && index >= 0)) {
+        delete panel_;
+        panel_ = nullptr;
+        index_ = index;
+        if (index >= 0) {
+            panel_ = new ParamPanel(doc_);
+            populate_(panel_, index);
+            into_->addWidget(panel_);
+        }
+    }
+    if (panel_) panel_->refresh(project);
 }
 
 } // namespace strata::ui

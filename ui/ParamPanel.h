@@ -6,8 +6,11 @@
 
 #include <QWidget>
 
+#include <functional>
+#include <span>
 #include <vector>
 
+class QBoxLayout;
 class QFormLayout;
 
 namespace strata::ui {
@@ -32,6 +35,31 @@ private:
     ProjectDocument* doc_;
     QFormLayout* form_;
     std::vector<Row> rows_;
+};
+
+// The fields of one element of a project list (the selected pillar, octave or pane), rebuilt when the
+// selection moves to another element, refreshed otherwise.
+class ElementFields {
+public:
+    template <class Owner, class ListOf>
+    ElementFields(ProjectDocument* doc, QBoxLayout* into, std::span<const FieldDef<Owner>> table,
+                  const ListDef& list, ListOf of)
+        : doc_(doc)
+        , into_(into)
+        , populate_([table, key = toQString(list.key), of](ParamPanel* panel, int index) {
+            for (const auto& f : table) panel->add(bindListField(f, key, index, of));
+        })
+    {
+    }
+    // Shows element `index` (none when negative) of the project's list.
+    void show(int index, const Project& project);
+
+private:
+    ProjectDocument* doc_;
+    QBoxLayout* into_;
+    std::function<void(ParamPanel*, int)> populate_;
+    ParamPanel* panel_ = nullptr;
+    int index_ = -1;
 };
 
 } // namespace strata::ui

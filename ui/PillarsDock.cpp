@@ -56,22 +56,9 @@ PillarsDock::PillarsDock(ProjectDocument* doc, QWidget* parent)
         if (list_->currentRow() != k) list_->setCurrentRow(k);
         refresh(doc_->project());
     });
+    fields_ = std::make_unique<ElementFields>(doc, layout_, pillarFields(), kPillarList,
+                                              [](auto& p) { return &p.density.pillars; });
     setWidget(body);
-}
-
-void PillarsDock::rebuildFields(const Project& project)
-{
-    const int k = view_->selected();
-    if (k == fieldsFor_ && fields_) return;
-    delete fields_;
-    fields_ = nullptr;
-    fieldsFor_ = k;
-    if (k < 0 || k >= int(project.density.pillars.size())) return;
-    fields_ = new ParamPanel(doc_, widget());
-    auto list = [](auto& p) { return &p.density.pillars; };
-    for (const PillarField& f : pillarFields())
-        fields_->add(bindListField(f, toQString(kPillarList.key), k, list));
-    layout_->addWidget(fields_);
 }
 
 void PillarsDock::refresh(const Project& project)
@@ -95,8 +82,7 @@ void PillarsDock::refresh(const Project& project)
         const QSignalBlocker block(list_);
         list_->setCurrentRow(view_->selected());
     }
-    rebuildFields(project);
-    if (fields_) fields_->refresh(project);
+    fields_->show(view_->selected(), project);
     buttons_->refresh(project);
     setEnabled(project.density.preset == DensityPreset::Cascades);
     setToolTip(isEnabled() ? QString() : tr("Pillars belong to the cascades preset"));

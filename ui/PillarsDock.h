@@ -8,6 +8,8 @@
 
 #include <QDockWidget>
 
+#include <memory>
+
 class QListWidget;
 class QSlider;
 class QVBoxLayout;
@@ -22,15 +24,12 @@ public:
     PillarTopView* topView() const { return view_; }
 
 private:
-    void rebuildFields(const Project& project);
-
     ProjectDocument* doc_;
     PillarTopView* view_;
     QSlider* sliceHeight_;
     QListWidget* list_;
     ListEditorButtons* buttons_;
-    ParamPanel* fields_ = nullptr;
-    int fieldsFor_ = -2;
+    std::unique_ptr<ElementFields> fields_;
     QVBoxLayout* layout_;
 };
 
