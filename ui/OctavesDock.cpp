@@ -1,8 +1,11 @@
 #include "OctavesDock.h"
 
 #include <QHeaderView>
+#include <QLocale>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include <cmath>
 
 namespace strata::ui {
 
@@ -22,7 +25,41 @@ OctavesDock::OctavesDock(ProjectDocument* doc, QWidget* parent)
     table_->verticalHeader()->setVisible(true);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
-    table_->setEditTriggers(QAbstractItemView::NoEditTriggers); // edited in the fields below
+    // Cells edit like the fields below: typed values are checked against the table's range, and a value
+    // outside it is refused with the range, never clamped.
+    table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                            QAbstractItemView::AnyKeyPressed);
+    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        const int row = item->row(), column = item->column();
+        const OctaveField& f = octaveFields()[size_t(column)];
+        const QString key =
+            QStringLiteral("%1[%2].%3").arg(toQString(kOctaveList.key)).arg(row).arg(toQString(f.key));
+        const QString text = item->text().trimmed();
+        ParamValue value;
+        if (f.type == ParamType::Enum) {
+            QStringList names;
+            for (auto n : f.enumNames) names << toQString(n);
+            if (!names.contains(text))
+                return doc_->refuse(tr("%1: expected one of %2, got \"%3\"")
+                                        .arg(key, names.join(QStringLiteral(", ")), text));
+            value = text;
+        } else {
+            bool ok = false;
+            const double d = QLocale().toDouble(text, &ok);
+            const bool whole = f.type != ParamType::Int || d == std::floor(d);
+            if (!ok || !whole || d < f.min || d > f.max)
+                return doc_->refuse(
+                    tr("%1: expected %2 from %3 to %4, got \"%5\"")
+                        .arg(key, f.type == ParamType::Int ? tr("a whole number") : tr("a number"))
+                        .arg(f.min)
+                        .arg(f.max)
+                        .arg(text));
+            value = d;
+        }
+        doc_->edit(tr("Set %1").arg(key), [&](Project& p) {
+            if (row < int(p.density.octaves.size())) f.set(p.density.octaves[size_t(row)], value);
+        });
+    });
     table_->setMinimumHeight(120);
     layout_->addWidget(table_, 1);
     ListEditorButtons::Operations ops;
@@ -61,9 +98,11 @@ void OctavesDock::refresh(const Project& project)
         table_->setRowCount(n);
         for (int k = 0; k < n; ++k) {
             const NoiseOctave& o = octaves[size_t(k)];
-            const QString cells[4] = {QString::number(o.volume), QString::number(double(o.frequency), 'g', 4),
-                                      QString::number(double(o.amplitude), 'g', 4),
-                                      o.target == NoiseTarget::Warp ? tr("warp") : tr("density")};
+            const QLocale locale; // as the cells are parsed
+            const QString cells[4] = {locale.toString(o.volume), locale.toString(double(o.frequency), 'g', 6),
+                                      locale.toString(double(o.amplitude), 'g', 6),
+                                      o.target == NoiseTarget::Warp ? QStringLiteral("warp")
+                                                                    : QStringLiteral("density")};
             for (int c = 0; c < 4; ++c) {
                 if (!table_->item(k, c)) table_->setItem(k, c, new QTableWidgetItem);
                 table_->item(k, c)->setText(cells[c]);

@@ -75,12 +75,15 @@ void ProjectDocument::edit(const QString& text, const std::function<void(Project
     if (after == project_) return;
     // Cross-field rules (bounds, layer counts, the memory budget) hold for every state the studio shows;
     // an edit that breaks one is refused with the rule, and the widgets go back to the project's value.
-    if (const auto problems = validateProject(after); !problems.empty()) {
-        Q_EMIT editRefused(problems.front().toString());
-        Q_EMIT changed(project_, project_);
-        return;
-    }
+    if (const auto problems = validateProject(after); !problems.empty())
+        return refuse(problems.front().toString());
     undo_.push(new ProjectEditCommand(this, project_, std::move(after), text, mergeKey, gesture_));
+}
+
+void ProjectDocument::refuse(const QString& message)
+{
+    Q_EMIT editRefused(message);
+    Q_EMIT changed(project_, project_);
 }
 
 void ProjectDocument::beginGesture()

@@ -37,6 +37,9 @@ public:
     // nothing. `mergeKey` names what is edited ("density.shelf"): inside a gesture, consecutive edits of
     // the same key are one undo step.
     void edit(const QString& text, const std::function<void(Project&)>& change, const QString& mergeKey = {});
+    // An edit a widget could not make (a typed value out of range): says why, and every widget shows the
+    // project's value again.
+    void refuse(const QString& message);
     // A gesture (press ... release) groups its edits; gestures do not nest.
     void beginGesture();
     void endGesture();

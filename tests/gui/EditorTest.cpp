@@ -29,6 +29,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -148,6 +149,28 @@ private Q_SLOTS:
         QVERIFY2(memory->text().contains(QLatin1String("31.5 MiB")), qPrintable(memory->text()));
         spinBoxOf(w, "grid.voxelsPerBlock")->setValue(64);
         QVERIFY2(memory->text().contains(QLatin1String("64^3")), qPrintable(memory->text()));
+    }
+
+    void octaveCellsEditAndRefuseWhatIsOutOfRange()
+    {
+        MainWindow w;
+        openAndWait(w, kCascades);
+        auto* table = w.findChild<QTableWidget*>(QStringLiteral("octaveTable"));
+        QVERIFY(table);
+        QCOMPARE(table->rowCount(), 5);
+        table->item(2, 2)->setText(QLocale().toString(1.25)); // amplitude of octave 3
+        QCOMPARE(w.project().density.octaves[2].amplitude, 1.25f);
+        table->item(0, 3)->setText(QStringLiteral("density"));
+        QCOMPARE(w.project().density.octaves[0].target, strata::NoiseTarget::Density);
+        table->item(1, 0)->setText(QStringLiteral("7")); // there are four volumes
+        QCOMPARE(w.project().density.octaves[1].volume, 1);
+        QCOMPARE(table->item(1, 0)->text(), QStringLiteral("1"));
+        QVERIFY2(w.notice().contains(
+                     QLatin1String("density.octaves[1].volume: expected a whole number from 0 to 3")),
+                 qPrintable(w.notice()));
+        table->item(1, 3)->setText(QStringLiteral("sideways"));
+        QCOMPARE(w.project().density.octaves[1].target, strata::NoiseTarget::Warp);
+        QVERIFY(w.notice().contains(QLatin1String("expected one of warp, density")));
     }
 
     void anEditThatBreaksARuleIsRefusedAndSaysWhy()
