@@ -215,6 +215,11 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
 
 MainWindow::~MainWindow()
 {
+    // The children outlive this body: what they signal while QWidget tears them down (the undo stack's
+    // clean state, a last frame) must not reach a half-destroyed MainWindow (UBSan caught it).
+    for (QObject* sender : std::initializer_list<QObject*>{doc_, doc_->undoStack(), viewport_, rebuilder_,
+                                                           textures_, exporter_})
+        disconnect(sender, nullptr, this, nullptr);
     // A clean exit leaves no recovery file (work not saved was refused or discarded in closeEvent).
     if (recoveryLocked_) recovery_->close();
 }
