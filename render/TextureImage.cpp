@@ -155,6 +155,15 @@ size_t TextureCache::size() const
     return entries_.size();
 }
 
+std::shared_ptr<const TextureImage> TextureCache::peek(const QString& path, const QString& colourSpace) const
+{
+    std::error_code ec;
+    const auto time = std::filesystem::last_write_time(path.toStdString(), ec);
+    std::lock_guard lock(mutex_);
+    const auto it = entries_.find(std::make_pair(path, colourSpace));
+    return !ec && it != entries_.end() && it->second.time == time ? it->second.image : nullptr;
+}
+
 std::shared_ptr<const TextureImage> TextureCache::get(const QString& path, const QString& colourSpace,
                                                       int channels, QString& warning)
 {

@@ -49,6 +49,9 @@ public:
     // Never fails: a missing or broken file gives the placeholder and `warning`.
     std::shared_ptr<const TextureImage> get(const QString& path, const QString& colourSpace, int channels,
                                             QString& warning);
+    // What the cache already holds for the file (current as of its modification time), without reading
+    // it: nullptr when it is not loaded, or failed to load. For the GUI thread, which must not decode.
+    std::shared_ptr<const TextureImage> peek(const QString& path, const QString& colourSpace) const;
     size_t size() const;
 
 private:

@@ -242,6 +242,12 @@ void ExportDialog::startExport()
         status_->setText(tr("%1: unknown image format (use .png, .jpg, .tif or .exr)").arg(r.path));
         return;
     }
+    const QLatin1String wanted(kFormats[format_->currentIndex()].suffix);
+    if (*format != wanted) {
+        status_->setText(tr("%1 is a .%2 file, but the format is %3: change the name or the format")
+                             .arg(r.path, *format, format_->currentText()));
+        return;
+    }
     if (!exporter_->start(r)) {
         status_->setText(tr("An export is already running."));
         return;

@@ -220,8 +220,16 @@ MainWindow::~MainWindow()
     for (QObject* sender : std::initializer_list<QObject*>{doc_, doc_->undoStack(), viewport_, rebuilder_,
                                                            textures_, exporter_})
         disconnect(sender, nullptr, this, nullptr);
-    // A clean exit leaves no recovery file (work not saved was refused or discarded in closeEvent).
-    if (recoveryLocked_) recovery_->close();
+    // A clean exit leaves no recovery file; an exit that skipped the close prompt (the application was
+    // quit from outside) with unsaved work keeps it, so the next start offers it.
+    if (recoveryLocked_) {
+        if (doc_->isModified() && !closeAccepted_) {
+            autosaveNow();
+            recovery_->release();
+        } else {
+            recovery_->close();
+        }
+    }
 }
 
 void MainWindow::createDocks()
@@ -291,10 +299,15 @@ void MainWindow::createMenus()
     });
     saveAs->setShortcut(QKeySequence::SaveAs);
     QAction* revert = file->addAction(tr("Re&vert"), this, [this] {
+        commitTyping();
         if (!isWritablePath(doc_->path()) || !doc_->isModified()) return;
-        if (savePrompt_ && savePrompt_(tr("Discard every change since the last save?")) != QMessageBox::Yes)
-            return;
-        openProject(doc_->path());
+        const QString question = tr("Discard every change since the last save?");
+        QMessageBox::StandardButton answer = QMessageBox::Yes; // nobody to ask (STRATA_NO_DIALOGS): as asked
+        if (savePrompt_)
+            answer = savePrompt_(question);
+        else if (dialogsAllowed())
+            answer = QMessageBox::question(this, tr("Revert"), question);
+        if (answer == QMessageBox::Yes) openProject(doc_->path());
     });
     revert->setObjectName(QStringLiteral("actionRevert"));
     file->addSeparator();
@@ -472,6 +485,9 @@ void MainWindow::saveSettings() const
 
 void MainWindow::rebuildBookmarksMenu()
 {
+    // clear() drops actions but not submenus: those are deleted here.
+    for (QMenu* sub : bookmarksMenu_->findChildren<QMenu*>(QString(), Qt::FindDirectChildrenOnly))
+        sub->deleteLater();
     bookmarksMenu_->clear();
     QAction* add = bookmarksMenu_->addAction(tr("&Add Bookmark..."), this, [this] {
         const auto& marks = project().view.bookmarks;
@@ -575,8 +591,16 @@ void MainWindow::newProject(const QString& bundledPath)
     notify(tr("New project from %1: File > Save As writes it").arg(QFileInfo(bundledPath).fileName()));
 }
 
+void MainWindow::commitTyping()
+{
+    // A value typed but not yet entered belongs to the project the user is about to save or leave.
+    if (QWidget* focused = QApplication::focusWidget(); focused && isAncestorOf(focused))
+        focused->clearFocus();
+}
+
 bool MainWindow::save()
 {
+    commitTyping();
     if (!isWritablePath(doc_->path())) {
         const QString p = QFileDialog::getSaveFileName(this, tr("Save Project As"), lastDirectory(),
                                                        tr("Strata projects (*.strata.json)"));
@@ -603,6 +627,7 @@ bool MainWindow::saveAs(const QString& path)
 
 bool MainWindow::maybeSave()
 {
+    commitTyping();
     if (!doc_->isModified()) return true;
     const QString name = doc_->path().isEmpty() ? tr("The new project") : QFileInfo(doc_->path()).fileName();
     const QString question = tr("%1 has unsaved changes. Save them?").arg(name);
@@ -629,6 +654,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
         return;
     }
     saveSettings();
+    closeAccepted_ = true; // saved, or discarded on purpose: nothing to recover
     e->accept();
 }
 
@@ -685,7 +711,20 @@ void MainWindow::autosaveNow()
 void MainWindow::onProjectChanged(const Project& before, const Project& after)
 {
     const bool reset = doc_->isResetting();
-    if (meshInputsDiffer(before, after) || reset || meshesShown_ == 0) viewport_->requestTerrain(after);
+    // Orbiting changes only a camera, many times a second: the viewport already shows it.
+    Project withoutCameras = before;
+    withoutCameras.camera = after.camera;
+    withoutCameras.materials.camera = after.materials.camera;
+    if (!reset && !(before == after) && withoutCameras == after) {
+        viewport_->setCamera(after.camera);
+        viewport_->setMaterials(after.materials);
+        return;
+    }
+    if (meshInputsDiffer(before, after) || reset || meshesShown_ == 0) {
+        viewport_->requestTerrain(after);
+        lastMesh_.reset(); // no longer this project's terrain; the next CPU mesh is
+        meshRequestedFor_ = after;
+    }
     if (!(before.textureSets == after.textureSets) || reset) {
         textureStatus_.clear();
         textures_->request(after.textureSets);
@@ -709,11 +748,7 @@ void MainWindow::onProjectChanged(const Project& before, const Project& after)
     wipeAction_->setEnabled(after.materials.panes.size() >= 2);
     wipeAction_->setChecked(after.materials.wipe);
     if (!(before.view.bookmarks == after.view.bookmarks) || reset) rebuildBookmarksMenu();
-    // Orbiting changes only a camera, many times a second: the panels show no camera.
-    Project withoutCameras = before;
-    withoutCameras.camera = after.camera;
-    withoutCameras.materials.camera = after.materials.camera;
-    if (reset || !(withoutCameras == after) || before == after) refreshDocks(after);
+    refreshDocks(after);
     updateTitle();
 }
 
@@ -779,9 +814,13 @@ ExportDialog* MainWindow::openExportDialog()
     const QString suggested = lastDirectory() + QLatin1Char('/') +
                               QString(base).remove(QStringLiteral(".strata")) + QStringLiteral(".png");
     const qreal dpr = viewport_->devicePixelRatioF();
+    // The viewport's CPU mesh saves the export a rebuild, but only when it is this project's terrain (no
+    // rebuild under way, made for the same mesh inputs).
+    const bool meshCurrent = lastMesh_ && !rebuilder_->busy() && meshRequestedFor_ &&
+                             !meshInputsDiffer(*meshRequestedFor_, project());
     auto* dialog = new ExportDialog(exporter_, colourConfig_, project(),
                                     QSize(int(viewport_->width() * dpr), int(viewport_->height() * dpr)),
-                                    lastMesh_, suggested, this);
+                                    meshCurrent ? lastMesh_ : nullptr, suggested, this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &ExportDialog::exported, this,
             [this](const QString& path) { notify(tr("Exported %1").arg(path)); });

@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 class QAction;
 class QLabel;
@@ -106,6 +107,8 @@ private:
     void saveSettings() const;
     // Unsaved changes: save, discard or cancel; true when it is fine to go on.
     bool maybeSave();
+    // Focused editors commit what is typed in them (before a save, a close, an open).
+    void commitTyping();
     void onProjectChanged(const Project& before, const Project& after);
     void refreshDocks(const Project& project);
     void reloadProjectImages();
@@ -123,6 +126,7 @@ private:
     ProjectDocument* doc_ = nullptr;
     std::shared_ptr<RecoveryStore> recovery_;
     bool recoveryLocked_ = false;
+    bool closeAccepted_ = false;
     QTimer* autosave_ = nullptr;
     TerrainViewport* viewport_ = nullptr;
     TerrainRebuilder* rebuilder_ = nullptr;
@@ -130,7 +134,8 @@ private:
     std::shared_ptr<strata::render::TextureCache> textureCache_;
     TextureLoader* textures_ = nullptr;
     ScreenshotExport* exporter_ = nullptr;
-    std::shared_ptr<const Mesh> lastMesh_; // the CPU mesh shown, for exports
+    std::shared_ptr<const Mesh> lastMesh_;    // the CPU mesh shown, for exports
+    std::optional<Project> meshRequestedFor_; // the project the last terrain request was for
     DensityDock* density_ = nullptr;
     PillarsDock* pillars_ = nullptr;
     OctavesDock* octaves_ = nullptr;

@@ -47,7 +47,7 @@ OctavesDock::OctavesDock(ProjectDocument* doc, QWidget* parent)
             bool ok = false;
             const double d = QLocale().toDouble(text, &ok);
             const bool whole = f.type != ParamType::Int || d == std::floor(d);
-            if (!ok || !whole || d < f.min || d > f.max)
+            if (!ok || !std::isfinite(d) || !whole || d < f.min || d > f.max)
                 return doc_->refuse(
                     tr("%1: expected %2 from %3 to %4, got \"%5\"")
                         .arg(key, f.type == ParamType::Int ? tr("a whole number") : tr("a number"))

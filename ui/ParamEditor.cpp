@@ -66,6 +66,8 @@ ParamEditor::ParamEditor(ProjectDocument* doc, ParamBinding binding, QWidget* pa
         });
         connect(slider_, &QSlider::sliderPressed, doc_, &ProjectDocument::beginGesture);
         connect(slider_, &QSlider::sliderReleased, doc_, &ProjectDocument::endGesture);
+        // A refused value leaves the held slider where the mouse was: back to the project's value.
+        connect(slider_, &QSlider::sliderReleased, this, [this] { refresh(doc_->project()); });
         connect(slider_, &QSlider::valueChanged, this, [this](int position) {
             if (refreshing_) return;
             double v = sliderToValue(position);

@@ -26,6 +26,7 @@ public:
         const auto* o = static_cast<const ProjectEditCommand*>(other);
         if (gesture_ == 0 || o->gesture_ != gesture_ || o->key_ != key_ || key_.isEmpty()) return false;
         after_ = o->after_;
+        setObsolete(after_ == before_); // a drag back to where it started leaves no step
         return true;
     }
 
@@ -70,6 +71,10 @@ void ProjectDocument::markSaved(const QString& path)
 void ProjectDocument::edit(const QString& text, const std::function<void(Project&)>& change,
                            const QString& mergeKey)
 {
+    // A widget that commits because the project it shows is being replaced (a focused spin box hidden or
+    // disabled by the update) must not edit in the middle of that update: its value belonged to the state
+    // that is going away.
+    if (notifying_) return;
     Project after = project_;
     change(after);
     if (after == project_) return;
@@ -83,7 +88,9 @@ void ProjectDocument::edit(const QString& text, const std::function<void(Project
 void ProjectDocument::refuse(const QString& message)
 {
     Q_EMIT editRefused(message);
+    notifying_ = true;
     Q_EMIT changed(project_, project_);
+    notifying_ = false;
 }
 
 void ProjectDocument::beginGesture()
@@ -120,7 +127,9 @@ void ProjectDocument::apply(const Project& project, bool withCameras)
         project_.camera = before.camera;
         project_.materials.camera = before.materials.camera;
     }
+    notifying_ = true;
     Q_EMIT changed(before, project_);
+    notifying_ = false;
 }
 
 } // namespace strata::ui

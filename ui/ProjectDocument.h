@@ -68,6 +68,7 @@ private:
     int nextGesture_ = 1;
     bool dirtyWithoutUndo_ = false;
     bool resetting_ = false;
+    bool notifying_ = false; // inside changed(): edits are ignored
 };
 
 } // namespace strata::ui

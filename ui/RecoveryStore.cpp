@@ -26,11 +26,6 @@ QString RecoveryStore::recoveryFile() const
     return directory_ + QStringLiteral("/autosave.strata.json");
 }
 
-QString RecoveryStore::infoFile() const
-{
-    return directory_ + QStringLiteral("/autosave.info.json");
-}
-
 bool RecoveryStore::lock()
 {
     QDir().mkpath(directory_);
@@ -39,24 +34,27 @@ bool RecoveryStore::lock()
     return lock_->tryLock(100);
 }
 
+// The recovery file is one JSON document, so a crash mid-write can never pair a project with another
+// project's folder: {"strataRecovery": 1, "project": original path, "baseDir": ..., "saved": ...,
+// "document": the project as its own file would hold it}.
 std::optional<RecoveredProject> RecoveryStore::pending(QString* error) const
 {
     if (!isLocked() || !QFileInfo::exists(recoveryFile())) return std::nullopt;
-    QFile info(infoFile());
-    QJsonObject meta;
-    if (info.open(QIODevice::ReadOnly)) meta = QJsonDocument::fromJson(info.readAll()).object();
-    const QString original = meta.value(QStringLiteral("project")).toString();
-    const QString base = meta.value(QStringLiteral("baseDir")).toString();
     QFile file(recoveryFile());
     if (!file.open(QIODevice::ReadOnly)) return std::nullopt;
-    const ProjectLoad r = parseProject(file.readAll(), base);
+    const QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+    const ProjectLoad r = readProject(root.value(QStringLiteral("document")).toObject(),
+                                      root.value(QStringLiteral("baseDir")).toString());
     if (!r.ok()) {
-        if (error) *error = QStringLiteral("%1: %2").arg(recoveryFile(), r.errors.front().toString());
+        if (error)
+            *error =
+                QStringLiteral("%1: %2").arg(recoveryFile(), r.errors.empty() ? QStringLiteral("unreadable")
+                                                                              : r.errors.front().toString());
         return std::nullopt;
     }
     return RecoveredProject{
-        *r.project, original,
-        QDateTime::fromString(meta.value(QStringLiteral("saved")).toString(), Qt::ISODate)};
+        *r.project, root.value(QStringLiteral("project")).toString(),
+        QDateTime::fromString(root.value(QStringLiteral("saved")).toString(), Qt::ISODate)};
 }
 
 std::optional<QString> RecoveryStore::write(const Project& project, const QString& originalPath)
@@ -67,16 +65,15 @@ std::optional<QString> RecoveryStore::write(const Project& project, const QStrin
     const QString base = originalPath.isEmpty() || originalPath.startsWith(QLatin1Char(':'))
                              ? QDir::homePath()
                              : QFileInfo(originalPath).absolutePath();
-    const QByteArray bytes = projectToBytes(project, base);
-    const QJsonObject meta{{"project", originalPath},
+    const QJsonObject root{{"strataRecovery", 1},
+                           {"project", originalPath},
                            {"baseDir", base},
-                           {"saved", QDateTime::currentDateTime().toString(Qt::ISODate)}};
-    for (const auto& [path, data] :
-         {std::pair{recoveryFile(), bytes}, std::pair{infoFile(), QJsonDocument(meta).toJson()}}) {
-        QSaveFile f(path);
-        if (!f.open(QIODevice::WriteOnly) || f.write(data) != data.size() || !f.commit())
-            return QStringLiteral("%1: cannot write the recovery file: %2").arg(path, f.errorString());
-    }
+                           {"saved", QDateTime::currentDateTime().toString(Qt::ISODate)},
+                           {"document", projectToJson(project, base)}};
+    const QByteArray bytes = QJsonDocument(root).toJson();
+    QSaveFile f(recoveryFile());
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())
+        return QStringLiteral("%1: cannot write the recovery file: %2").arg(recoveryFile(), f.errorString());
     return std::nullopt;
 }
 
@@ -84,7 +81,6 @@ void RecoveryStore::discard()
 {
     if (!isLocked()) return;
     QFile::remove(recoveryFile());
-    QFile::remove(infoFile());
 }
 
 void RecoveryStore::close()
@@ -93,7 +89,7 @@ void RecoveryStore::close()
     if (lock_) lock_->unlock();
 }
 
-void RecoveryStore::abandonForTest()
+void RecoveryStore::release()
 {
     if (lock_) lock_->unlock();
 }

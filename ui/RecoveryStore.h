@@ -40,11 +40,12 @@ public:
     void discard();
     // A clean exit: no recovery file stays behind, the lock goes.
     void close();
+    // Lets go of the lock and keeps the recovery file (an exit that left unsaved work).
+    void release();
     // Tests: let go of the lock as a crash would, leaving the recovery file.
-    void abandonForTest();
+    void abandonForTest() { release(); }
 
     QString recoveryFile() const;
-    QString infoFile() const;
 
 private:
     QString directory_;

@@ -333,6 +333,8 @@ bool TerrainViewport::nearWipeLine(QPointF position) const
 
 void TerrainViewport::mousePressEvent(QMouseEvent* e)
 {
+    // A second button during an editing drag ends that drag first: its gesture must not stay open.
+    if (drag_ == Drag::Light || drag_ == Drag::Wipe) Q_EMIT dragFinished();
     lastMouse_ = e->position().toPoint();
     const Qt::MouseButton b = e->button();
     const Qt::KeyboardModifiers m = e->modifiers();

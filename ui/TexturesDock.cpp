@@ -97,7 +97,8 @@ TexturesDock::TexturesDock(ProjectDocument* doc, std::shared_ptr<render::Texture
         const QString to = name_->text().trimmed();
         if (k < 0 || k >= int(doc_->project().textureSets.size())) return;
         const QString from = doc_->project().textureSets[size_t(k)].name;
-        if (to == from) return;
+        if (!name_->isModified() || to == from) return; // Enter on an unchanged field renames nothing
+        name_->setModified(false);
         // One edit: the set and every reference to it, so nothing is left pointing at the old name. An
         // empty or taken name is refused by the project's rules, and the field shows the name again.
         doc_->edit(tr("Rename texture set %1 to %2").arg(from, to), [&](Project& p) {
@@ -174,8 +175,9 @@ QImage TexturesDock::thumbnail(const TextureSet& set, int slot, const ColourSett
     const QString key = *s.path + QLatin1Char('|') + s.colourSpace + QLatin1Char('|') + view.display +
                         QLatin1Char('|') + view.view;
     if (auto it = thumbnails_.find(key); it != thumbnails_.end()) return it->second;
-    QString warning;
-    const auto image = cache_->get(*s.path, s.colourSpace, s.channels, warning);
+    // Only what the texture loader already decoded: the GUI thread never reads image files. A file not
+    // loaded yet gets its thumbnail when the loader reports (texturesLoaded).
+    const auto image = cache_->peek(*s.path, s.colourSpace);
     if (!image || image->placeholder || image->width <= 0) return {};
     constexpr int kSide = 38;
     std::vector<float> rgba(size_t(kSide) * kSide * 4, 1.0f);
@@ -230,7 +232,12 @@ void TexturesDock::refresh(const Project& project)
         sets_->setCurrentRow(selected_);
     }
     name_->setEnabled(selected_ >= 0);
-    if (selected_ >= 0 && !name_->hasFocus()) name_->setText(project.textureSets[size_t(selected_)].name);
+    // The project's name unless the user is typing a new one (undo, a new project or another selection
+    // replace it even then, below, by resetting the modified flag).
+    if (selected_ >= 0 && (!name_->isModified() || !name_->hasFocus())) {
+        name_->setText(project.textureSets[size_t(selected_)].name);
+        name_->setModified(false);
+    }
     for (int s = 0; s < 5; ++s) {
         slots_[size_t(s)]->setEnabled(selected_ >= 0);
         if (selected_ < 0) continue;

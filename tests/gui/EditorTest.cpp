@@ -33,6 +33,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+
 using strata::ui::MainWindow;
 
 namespace {
@@ -168,9 +170,55 @@ private Q_SLOTS:
         QVERIFY2(w.notice().contains(
                      QLatin1String("density.octaves[1].volume: expected a whole number from 0 to 3")),
                  qPrintable(w.notice()));
+        table->item(2, 1)->setText(QStringLiteral("nan")); // not a number, though QLocale reads it as one
+        QVERIFY(std::isfinite(w.project().density.octaves[2].frequency));
+        QCOMPARE(w.project().density.octaves[2].frequency, 0.19f);
         table->item(1, 3)->setText(QStringLiteral("sideways"));
         QCOMPARE(w.project().density.octaves[1].target, strata::NoiseTarget::Warp);
         QVERIFY(w.notice().contains(QLatin1String("expected one of warp, density")));
+    }
+
+    void typedButNotEnteredValuesAreSavedAndNeverLeakIntoTheNextProject()
+    {
+        QTemporaryDir dir;
+        const QString path = copyProject(dir, kSphere);
+        MainWindow w;
+        openAndWait(w, path);
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QDoubleSpinBox* radius = spinBoxOf(w, "density.radius");
+        radius->setFocus();
+        radius->selectAll();
+        QTest::keyClicks(radius, QLocale().toString(0.33));
+        QCOMPARE(w.project().density.radius, 0.8f); // typed, not entered yet
+        QVERIFY(w.save());                          // Save takes it
+        QCOMPARE(w.project().density.radius, 0.33f);
+        QCOMPARE(strata::loadProject(path).project->density.radius, 0.33f);
+
+        // Typed into a field, then a new project: the value belonged to the old one.
+        radius->setFocus();
+        radius->selectAll();
+        QTest::keyClicks(radius, QLocale().toString(0.2));
+        w.setSavePrompt([](const QString&) { return QMessageBox::Discard; });
+        w.newProject(QStringLiteral(":/projects/torus.strata.json"));
+        QCOMPARE(w.project().density.preset, strata::DensityPreset::Torus);
+        QVERIFY(!w.isWindowModified());
+        QCOMPARE(w.document()->undoStack()->count(), 0);
+    }
+
+    void aDragBackToItsStartLeavesNoStep()
+    {
+        MainWindow w;
+        openAndWait(w, kSphere);
+        strata::ui::ProjectDocument* doc = w.document();
+        const float start = w.project().light.azimuth;
+        doc->beginGesture();
+        for (float a : {start + 10.0f, start + 20.0f, start})
+            doc->edit(
+                "Move the sun", [a](strata::Project& p) { p.light.azimuth = a; }, "light.direction");
+        doc->endGesture();
+        QCOMPARE(doc->undoStack()->count(), 0);
+        QVERIFY(!w.isWindowModified());
     }
 
     void anEditThatBreaksARuleIsRefusedAndSaysWhy()
@@ -293,10 +341,16 @@ private Q_SLOTS:
         QVERIFY(name);
         QCOMPARE(name->text(), QStringLiteral("brick"));
         name->setText(QStringLiteral("bricks"));
+        name->setModified(true); // as typing leaves it
         Q_EMIT name->editingFinished();
         QCOMPARE(w.project().textureSets[size_t(brick)].name, QStringLiteral("bricks"));
         QCOMPARE(w.project().materials.panes[0].textureSet, QStringLiteral("bricks"));
+        w.findChild<QAction*>(QStringLiteral("actionUndo"))->trigger(); // the field follows undo
+        QCOMPARE(name->text(), QStringLiteral("brick"));
+        w.findChild<QAction*>(QStringLiteral("actionRedo"))->trigger();
+        QCOMPARE(name->text(), QStringLiteral("bricks"));
         name->setText(QStringLiteral("rock")); // taken: refused, and said
+        name->setModified(true);
         Q_EMIT name->editingFinished();
         QCOMPARE(w.project().textureSets[size_t(brick)].name, QStringLiteral("bricks"));
         QVERIFY2(w.notice().contains(QLatin1String("is used twice")), qPrintable(w.notice()));
@@ -352,6 +406,28 @@ private Q_SLOTS:
             }
             QVERIFY(QFileInfo::exists(recovery->recoveryFile())); // the second one touched nothing
             recovery->abandonForTest(); // the process dies: no clean exit, the file stays
+        }
+        // An exit without the close prompt (the application quit from outside) keeps unsaved work too.
+        {
+            QTemporaryDir other;
+            auto quitting = std::make_shared<strata::ui::RecoveryStore>(other.path());
+            {
+                MainWindow w(nullptr, quitting);
+                openAndWait(w, kSphere);
+                spinBoxOf(w, "density.radius")->setValue(0.4);
+            }
+            QVERIFY(QFileInfo::exists(quitting->recoveryFile()));
+            // A close the user confirmed (Discard) leaves nothing behind.
+            auto again = std::make_shared<strata::ui::RecoveryStore>(other.path());
+            {
+                MainWindow w(nullptr, again);
+                openAndWait(w, kSphere);
+                spinBoxOf(w, "density.radius")->setValue(0.4);
+                w.autosaveNow();
+                w.setSavePrompt([](const QString&) { return QMessageBox::Discard; });
+                QVERIFY(w.close());
+            }
+            QVERIFY(!QFileInfo::exists(again->recoveryFile()));
         }
         auto recovery = std::make_shared<strata::ui::RecoveryStore>(store.path());
         MainWindow next(nullptr, recovery);
