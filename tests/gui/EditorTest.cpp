@@ -25,6 +25,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMimeData>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
 #include <QSlider>
@@ -471,11 +472,14 @@ private Q_SLOTS:
         dialog->setPath(big);
         dialog->setSize(8192, 8192);
         exportButton->click();
-        QTest::qWait(300);
-        QElapsedTimer responsive;
-        responsive.start();
-        QApplication::processEvents();
-        QVERIFY(responsive.elapsed() < 500);
+        // The GUI thread keeps running its event loop meanwhile: the progress bar moves (the worker's
+        // reports arrive as queued events) and the window takes edits, before anything is written.
+        auto* progress = dialog->findChild<QProgressBar*>(QStringLiteral("progress"));
+        QVERIFY(progress);
+        QTRY_VERIFY_WITH_TIMEOUT(progress->value() > 0, 60000);
+        QVERIFY(!QFileInfo::exists(big));
+        spinBoxOf(w, "light.intensity")->setValue(2.2);
+        QCOMPARE(w.project().light.intensity, 2.2f);
         dialog->findChild<QPushButton*>(QStringLiteral("cancelButton"))->click();
         QTRY_VERIFY_WITH_TIMEOUT(dialog->lastError() == QLatin1String("cancelled"), 60000);
         QVERIFY(!QFileInfo::exists(big));
