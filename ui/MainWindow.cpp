@@ -748,18 +748,29 @@ void MainWindow::onProjectChanged(const Project& before, const Project& after)
     wipeAction_->setEnabled(after.materials.panes.size() >= 2);
     wipeAction_->setChecked(after.materials.wipe);
     if (!(before.view.bookmarks == after.view.bookmarks) || reset) rebuildBookmarksMenu();
-    refreshDocks(after);
+    refreshDocks(before, after, reset);
     updateTitle();
 }
 
-void MainWindow::refreshDocks(const Project& project)
+void MainWindow::refreshDocks(const Project& before, const Project& after, bool all)
 {
-    density_->refresh(project);
-    pillars_->refresh(project);
-    octaves_->refresh(project);
-    material_->refresh(project);
-    texturesDock_->refresh(project);
-    lighting_->refresh(project);
+    // Each panel refreshes when what it shows changed (a drag changes one thing many times a second);
+    // everything after a reset or a refused edit (before == after: every widget shows the project again).
+    all = all || before == after;
+    const bool density = all || !(before.density == after.density) || !(before.grid == after.grid);
+    if (density) {
+        density_->refresh(after);
+        pillars_->refresh(after);
+        octaves_->refresh(after);
+    }
+    if (all || !(before.material == after.material) || !(before.materials == after.materials) ||
+        !(before.textureSets == after.textureSets))
+        material_->refresh(after);
+    if (all || !(before.textureSets == after.textureSets) || !(before.triplanar == after.triplanar) ||
+        !(before.colour == after.colour))
+        texturesDock_->refresh(after);
+    if (all || !(before.light == after.light) || !(before.ao == after.ao) || !(before.colour == after.colour))
+        lighting_->refresh(after);
 }
 
 void MainWindow::reloadProjectImages()

@@ -110,7 +110,7 @@ private:
     // Focused editors commit what is typed in them (before a save, a close, an open).
     void commitTyping();
     void onProjectChanged(const Project& before, const Project& after);
-    void refreshDocks(const Project& project);
+    void refreshDocks(const Project& before, const Project& after, bool all);
     void reloadProjectImages();
     void updateTitle();
     void setViewMode(ViewMode mode);
