@@ -91,9 +91,11 @@ void brickAlbedo(float u, float v, float, float* rgb)
     }
     const float tint = hash(b.column, b.row, 7) * 0.25f;
     const float grain = 0.85f + 0.3f * fbm(u, v, 32, 4, 11);
-    rgb[0] = (0.55f + tint) * grain;
-    rgb[1] = (0.25f + tint * 0.4f) * grain;
-    rgb[2] = (0.18f + tint * 0.3f) * grain;
+    // Fired clay, sRGB-encoded: a muted red-brown, each brick a little lighter or darker than its
+    // neighbours (brighter and more orange read as salmon under the studio's sun).
+    rgb[0] = (0.46f + tint * 0.8f) * grain;
+    rgb[1] = (0.22f + tint * 0.35f) * grain;
+    rgb[2] = (0.16f + tint * 0.25f) * grain;
 }
 
 } // namespace
