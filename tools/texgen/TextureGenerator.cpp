@@ -123,7 +123,8 @@ int main(int argc, char** argv)
         {"moss", [](float u, float v) { return fbm(u, v, 12, 5, 31); },
          [](float u, float v, float h, float* rgb) {
              const float t = fbm(u, v, 20, 3, 33);
-             rgb[0] = 0.18f + 0.15f * h * t, rgb[1] = 0.32f + 0.25f * h, rgb[2] = 0.10f + 0.05f * t;
+             // Olive, sRGB-encoded: moss on rock is a muted yellow-green (pure greens read as paint).
+             rgb[0] = 0.25f + 0.10f * h * t, rgb[1] = 0.31f + 0.14f * h, rgb[2] = 0.14f + 0.04f * t;
          },
          0.03f},
         {"sand",
