@@ -161,7 +161,10 @@ std::shared_ptr<const TextureImage> TextureCache::peek(const QString& path, cons
     const auto time = std::filesystem::last_write_time(path.toStdString(), ec);
     std::lock_guard lock(mutex_);
     const auto it = entries_.find(std::make_pair(path, colourSpace));
-    return !ec && it != entries_.end() && it->second.time == time ? it->second.image : nullptr;
+    if (it == entries_.end()) return nullptr;
+    // Qt resources (":/textures/...") have no file time and never change: what is cached is current.
+    if (path.startsWith(QLatin1Char(':'))) return it->second.image;
+    return !ec && it->second.time == time ? it->second.image : nullptr;
 }
 
 std::shared_ptr<const TextureImage> TextureCache::get(const QString& path, const QString& colourSpace,

@@ -87,6 +87,11 @@ void TextureSlotWidget::show(const QString& path, const QString& colourSpace, co
     thumbnail_->setPixmap(thumbnail.isNull() || missing ? QPixmap() : QPixmap::fromImage(thumbnail));
 }
 
+bool TextureSlotWidget::hasThumbnail() const
+{
+    return !thumbnail_->pixmap().isNull();
+}
+
 bool TextureSlotWidget::isMissing() const
 {
     return !path_.isEmpty() && !QFileInfo::exists(path_);

@@ -19,6 +19,7 @@ public:
     // The slot's file (absolute, or empty), its colour space and its thumbnail (null when there is none).
     void show(const QString& path, const QString& colourSpace, const QImage& thumbnail);
     bool isMissing() const;
+    bool hasThumbnail() const;
 
 Q_SIGNALS:
     // The user chose a file for the slot (dropped, or located with the file dialog).

@@ -330,7 +330,10 @@ private Q_SLOTS:
         QVERIFY(badge);
         QTRY_VERIFY(badge->isVisible());
         QVERIFY(dock->sets()->item(brick)->text().contains(QLatin1String("missing")));
-        QVERIFY(!dock->slot(1)->isMissing()); // the normal map is there
+        QVERIFY(!dock->slot(1)->isMissing()); // the normal map is there, with its thumbnail
+        QTRY_VERIFY(!w.textureStatus().isEmpty());
+        QVERIFY(dock->slot(1)->hasThumbnail());
+        QVERIFY(!albedo->hasThumbnail());
         // Locating the file (what the dialog or a drop hands the slot) fixes the set.
         const QString rock = dir.filePath(QStringLiteral("textures/rock_albedo.png"));
         Q_EMIT albedo->fileChosen(rock);
@@ -362,6 +365,17 @@ private Q_SLOTS:
         QVERIFY(space->findText(QStringLiteral("ACEScg")) >= 0);
         Q_EMIT dock->slot(2)->colourSpaceChosen(QStringLiteral("Linear Rec.709"));
         QCOMPARE(w.project().textureSets[size_t(brick)].heightColourSpace, QStringLiteral("Linear Rec.709"));
+    }
+
+    void theBundledProjectsTexturesHaveThumbnails()
+    {
+        MainWindow w;
+        openAndWait(w, QString::fromLatin1(strata::ui::kBundledDefaultProject));
+        QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000);
+        strata::ui::TexturesDock* dock = w.texturesDock();
+        dock->sets()->setCurrentRow(0);
+        for (int slot : {0, 1, 2})
+            QVERIFY2(dock->slot(slot)->hasThumbnail(), qPrintable(QString::number(slot)));
     }
 
     void closingWithUnsavedChangesAsksFirst()
