@@ -176,7 +176,9 @@ std::shared_ptr<const TextureImage> TextureCache::get(const QString& path, const
     {
         std::lock_guard lock(mutex_);
         const auto it = entries_.find(key);
-        if (!ec && it != entries_.end() && it->second.time == time) return it->second.image;
+        // Qt resources have no file time and never change; files are current while their time is.
+        const bool resource = path.startsWith(QLatin1Char(':'));
+        if (it != entries_.end() && (resource || (!ec && it->second.time == time))) return it->second.image;
     }
     QString error;
     std::shared_ptr<const TextureImage> image = loadTexture(path, colourSpace, *colour_, error);

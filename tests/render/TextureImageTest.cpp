@@ -220,6 +220,22 @@ TEST(TextureImage, TheCacheGivesPlaceholdersAndRereadsChangedFiles)
     EXPECT_NE(second->pixels, first->pixels);
 }
 
+TEST(TextureImage, BundledResourceImagesAreReadOnceAndPeekedWithoutReading)
+{
+    // Qt resources have no file time: the cache must still hand back what it read (the studio's bundled
+    // project would otherwise decode its images again on the GUI thread at every pick).
+    TextureCache cache(ColourConfig::bundled());
+    const QString path = QStringLiteral(":/textures/rock_height.png");
+    EXPECT_EQ(cache.peek(path, "Raw"), nullptr);
+    QString warning;
+    const auto first = cache.get(path, "Raw", 1, warning);
+    ASSERT_TRUE(first);
+    EXPECT_FALSE(first->placeholder) << warning.toStdString();
+    EXPECT_EQ(cache.get(path, "Raw", 1, warning), first);
+    EXPECT_EQ(cache.peek(path, "Raw"), first);
+    EXPECT_EQ(cache.peek(path, "sRGB - Texture"), nullptr); // another colour space is another image
+}
+
 } // namespace
 } // namespace strata::render
 
