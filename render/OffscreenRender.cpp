@@ -1,29 +1,12 @@
 #include "OffscreenRender.h"
 
+#include "DisplayTarget.h"
+
 #include <algorithm>
 #include <cstring>
 
 namespace strata::render {
 namespace {
-
-// A display-referred RGBA16 target for present().
-struct DisplayTarget {
-    GLuint framebuffer = 0, texture = 0;
-    DisplayTarget(int w, int h)
-    {
-        glGenTextures(1, &texture);
-        glBindTexture(GL_TEXTURE_2D, texture);
-        glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA16, w, h);
-        glGenFramebuffers(1, &framebuffer);
-        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-    }
-    ~DisplayTarget()
-    {
-        glDeleteFramebuffers(1, &framebuffer);
-        glDeleteTextures(1, &texture);
-    }
-};
 
 // Copies a bottom-up tile into the top-down image.
 void place(const std::vector<uint16_t>& tile, int tw, int th, int tx, int ty, int width, int height,

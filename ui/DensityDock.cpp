@@ -1,14 +1,13 @@
 #include "DensityDock.h"
 
 #include "ProjectFile.h"
+#include "ScrollingDock.h"
 
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QRandomGenerator>
-#include <QScrollArea>
-#include <QScrollBar>
 #include <QVBoxLayout>
 
 namespace strata::ui {
@@ -45,14 +44,7 @@ DensityDock::DensityDock(ProjectDocument* doc, QWidget* parent)
     layout->addWidget(gridBox);
     layout->addStretch(1);
 
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidget(body);
-    scroll->setWidgetResizable(true);
-    // No sideways scrolling: the dock is as wide as the form needs.
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(body->minimumSizeHint().width() +
-                            scroll->verticalScrollBar()->sizeHint().width() + 4);
-    setWidget(scroll);
+    setScrollingBody(this, body);
 }
 
 void DensityDock::refresh(const Project& project)

@@ -1,12 +1,11 @@
 #include "LightingDock.h"
 
 #include "ColourConfig.h"
+#include "ScrollingDock.h"
 
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
-#include <QScrollArea>
-#include <QScrollBar>
 #include <QVBoxLayout>
 
 namespace strata::ui {
@@ -67,14 +66,7 @@ LightingDock::LightingDock(ProjectDocument* doc, std::shared_ptr<const render::C
         doc_->edit(tr("Set colour.view"), [&](Project& p) { p.colour.view = v; });
     });
     layout->addStretch(1);
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidget(body);
-    scroll->setWidgetResizable(true);
-    // No sideways scrolling: the dock is as wide as the form needs.
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(body->minimumSizeHint().width() +
-                            scroll->verticalScrollBar()->sizeHint().width() + 4);
-    setWidget(scroll);
+    setScrollingBody(this, body);
 }
 
 void LightingDock::refresh(const Project& project)

@@ -1,13 +1,12 @@
 #include "MaterialDock.h"
 
 #include "MaterialPresets.h"
+#include "ScrollingDock.h"
 
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QPushButton>
-#include <QScrollArea>
-#include <QScrollBar>
 #include <QVBoxLayout>
 
 namespace strata::ui {
@@ -82,14 +81,7 @@ MaterialDock::MaterialDock(ProjectDocument* doc, QWidget* parent)
                                               [](auto& p) { return &p.materials.panes; });
     layout->addWidget(paneBox);
     layout->addStretch(1);
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidget(body);
-    scroll->setWidgetResizable(true);
-    // No sideways scrolling: the dock is as wide as the form needs.
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(body->minimumSizeHint().width() +
-                            scroll->verticalScrollBar()->sizeHint().width() + 4);
-    setWidget(scroll);
+    setScrollingBody(this, body);
 }
 
 void MaterialDock::refresh(const Project& project)

@@ -64,8 +64,8 @@ PillarsDock::PillarsDock(ProjectDocument* doc, QWidget* parent)
 void PillarsDock::refresh(const Project& project)
 {
     // The slider is a fraction of the grid's height: the slice follows edits of the bounds.
-    const float y = project.grid.boundsMin.y +
-                    (project.grid.boundsMax.y - project.grid.boundsMin.y) * float(sliceHeight_->value()) / 1000.0f;
+    const float y = project.grid.boundsMin.y + (project.grid.boundsMax.y - project.grid.boundsMin.y) *
+                                                   float(sliceHeight_->value()) / 1000.0f;
     if (y != view_->sliceHeight()) view_->setSliceHeight(y);
     view_->refresh(project);
     const int n = int(project.density.pillars.size());

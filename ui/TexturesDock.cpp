@@ -1,6 +1,7 @@
 #include "TexturesDock.h"
 
 #include "ColourConfig.h"
+#include "ScrollingDock.h"
 #include "TextureImage.h"
 #include "TriplanarImages.h"
 
@@ -9,8 +10,6 @@
 #include <QGroupBox>
 #include <QLineEdit>
 #include <QListWidget>
-#include <QScrollArea>
-#include <QScrollBar>
 #include <QVBoxLayout>
 
 #include <QFileInfo>
@@ -157,14 +156,7 @@ TexturesDock::TexturesDock(ProjectDocument* doc, std::shared_ptr<render::Texture
     triLayout->addWidget(triplanar_);
     layout->addWidget(triBox);
     layout->addStretch(1);
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidget(body);
-    scroll->setWidgetResizable(true);
-    // No sideways scrolling: the dock is as wide as the form needs.
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(body->minimumSizeHint().width() +
-                            scroll->verticalScrollBar()->sizeHint().width() + 4);
-    setWidget(scroll);
+    setScrollingBody(this, body);
 }
 
 QImage TexturesDock::thumbnail(const TextureSet& set, int slot, const ColourSettings& view) const

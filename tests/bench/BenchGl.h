@@ -1,7 +1,8 @@
 #pragma once
-// What the GPU benchmarks share: one headless context for the whole run, and an offscreen target of a
-// given size for present().
+// What the GPU benchmarks share: one headless context for the whole run (and render's DisplayTarget
+// for present()).
 
+#include "DisplayTarget.h"
 #include "HeadlessGlContext.h"
 
 #include <epoxy/gl.h>
@@ -26,25 +27,6 @@ inline render::HeadlessGlContext& context()
     return *gl;
 }
 
-// An RGBA8 framebuffer standing in for the window's.
-struct DisplayTarget {
-    GLuint framebuffer = 0, texture = 0;
-    DisplayTarget(int w, int h)
-    {
-        glGenTextures(1, &texture);
-        glBindTexture(GL_TEXTURE_2D, texture);
-        glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, w, h);
-        glGenFramebuffers(1, &framebuffer);
-        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-    }
-    ~DisplayTarget()
-    {
-        glDeleteFramebuffers(1, &framebuffer);
-        glDeleteTextures(1, &texture);
-    }
-    DisplayTarget(const DisplayTarget&) = delete;
-    DisplayTarget& operator=(const DisplayTarget&) = delete;
-};
+using render::DisplayTarget; // the window's framebuffer stand-in
 
 } // namespace strata::bench

@@ -2,8 +2,8 @@
 // unchanged on a hardware driver). Each iteration ends with the GPU idle (finish() reads the counters
 // back; frames end with glFinish), so wall time is GPU time plus submission.
 
-#include "GpuTerrainMesher.h"
 #include "BenchGl.h"
+#include "GpuTerrainMesher.h"
 #include "OffscreenRender.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
@@ -84,7 +84,7 @@ void TerrainFrame(benchmark::State& state)
     renderer.setGpuMesher(&gpu);
     renderer.setColourConfig(render::ColourConfig::bundled());
     const int w = int(state.range(0)), h = int(state.range(1));
-    const bench::DisplayTarget target(w, h);
+    const bench::DisplayTarget target(w, h, GL_RGBA8); // as a window's framebuffer
     const render::PreviewFrame f = render::terrainFrame(p, w, h);
     for (auto _ : state) {
         renderer.renderScene(f);

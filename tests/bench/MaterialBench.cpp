@@ -16,7 +16,8 @@ namespace {
 void MaterialFrame(benchmark::State& state, ParallaxTechnique technique)
 {
     bench::context();
-    const ProjectLoad r = loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json"));
+    const ProjectLoad r =
+        loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json"));
     Project p = *r.project;
     p.materials.panes.resize(1);
     p.materials.panes[0].technique = technique;
@@ -33,7 +34,7 @@ void MaterialFrame(benchmark::State& state, ParallaxTechnique technique)
     renderer.setPaneImages(images);
     renderer.setColourConfig(render::ColourConfig::bundled());
     const int w = 1280, h = 720;
-    const bench::DisplayTarget target(w, h);
+    const bench::DisplayTarget target(w, h, GL_RGBA8); // as a window's framebuffer
     const render::MaterialFrame f = render::materialFrame(p, w, h);
     for (auto _ : state) {
         renderer.renderScene(f);
@@ -43,7 +44,9 @@ void MaterialFrame(benchmark::State& state, ParallaxTechnique technique)
     renderer.release();
 }
 
-BENCHMARK_CAPTURE(MaterialFrame, ColourOnly, ParallaxTechnique::ColourOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(MaterialFrame, ColourOnly, ParallaxTechnique::ColourOnly)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(MaterialFrame, NormalMapping, ParallaxTechnique::NormalMapping)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
@@ -56,7 +59,9 @@ BENCHMARK_CAPTURE(MaterialFrame, OffsetLimited, ParallaxTechnique::ParallaxOffse
 BENCHMARK_CAPTURE(MaterialFrame, SteepParallax, ParallaxTechnique::SteepParallax)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(MaterialFrame, Occlusion, ParallaxTechnique::Occlusion)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(MaterialFrame, Occlusion, ParallaxTechnique::Occlusion)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(MaterialFrame, OcclusionShadowed, ParallaxTechnique::OcclusionShadowed)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
