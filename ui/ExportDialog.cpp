@@ -133,6 +133,7 @@ ExportDialog::ExportDialog(ScreenshotExport* exporter, std::shared_ptr<const ren
     auto* pathRow = new QHBoxLayout;
     path_ = new QLineEdit(suggestedPath, this);
     path_->setObjectName(QStringLiteral("path"));
+    path_->setMinimumWidth(320); // the folder matters as much as the name
     auto* browse = new QPushButton(tr("Browse..."), this);
     pathRow->addWidget(path_, 1);
     pathRow->addWidget(browse);
