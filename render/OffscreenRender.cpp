@@ -19,7 +19,7 @@ void place(const std::vector<uint16_t>& tile, int tw, int th, int tx, int ty, in
     }
 }
 
-// Checks the size, then draws the image tile by tile through `renderer` (TerrainRenderer or
+// Draws the image tile by tile through `renderer` (TerrainRenderer or
 // MaterialRenderer: renderScene(frame with tile), readScene, present), `frameOf(tile)` giving each frame.
 template <class Renderer, class FrameOf>
 std::string renderTiles(Renderer& renderer, FrameOf frameOf, const ColourSettings& colour, int width,
@@ -67,24 +67,23 @@ std::string checkSize(int width, int height)
     return {};
 }
 
-} // namespace
-
-std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
+// What both views share: the size check, a renderer initialised and given its inputs by `setUp`, the
+// colour config, the tiles, the colour warning, the GL objects freed.
+template <class Renderer, class SetUp, class FrameOf>
+std::string renderWhole(const Project& project, SetUp setUp, FrameOf frameOf, int width, int height,
                         RenderedImage& out, int maxTile, std::shared_ptr<const ColourConfig> colour,
                         std::string* warning, const RenderProgress& progress)
 {
     if (std::string e = checkSize(width, height); !e.empty()) return e;
-    TerrainRenderer renderer;
+    Renderer renderer;
     if (!renderer.initialize()) return renderer.error();
     if (!renderer.error().empty()) return renderer.error(); // an image of the error shader is no render
-    if (source.mesh) renderer.upload(*source.mesh);
-    renderer.setGpuMesher(source.gpu);
-    renderer.setTextures(source.textures);
+    setUp(renderer);
     renderer.setColourConfig(std::move(colour));
     const std::string error = renderTiles(
         renderer,
         [&](glm::ivec4 tile) {
-            PreviewFrame f = terrainFrame(project, width, height);
+            auto f = frameOf();
             f.tile = tile;
             return f;
         },
@@ -94,28 +93,32 @@ std::string renderImage(const Project& project, const TerrainSource& source, int
     return error;
 }
 
+} // namespace
+
+std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
+                        RenderedImage& out, int maxTile, std::shared_ptr<const ColourConfig> colour,
+                        std::string* warning, const RenderProgress& progress)
+{
+    return renderWhole<TerrainRenderer>(
+        project,
+        [&](TerrainRenderer& r) {
+            if (source.mesh) r.upload(*source.mesh);
+            r.setGpuMesher(source.gpu);
+            r.setTextures(source.textures);
+        },
+        [&] { return terrainFrame(project, width, height); }, width, height, out, maxTile, std::move(colour),
+        warning, progress);
+}
+
 std::string renderMaterialImage(const Project& project, const std::vector<ProjectionImages>& paneImages,
                                 int width, int height, RenderedImage& out, int maxTile,
                                 std::shared_ptr<const ColourConfig> colour, std::string* warning,
                                 const RenderProgress& progress)
 {
-    if (std::string e = checkSize(width, height); !e.empty()) return e;
-    MaterialRenderer renderer;
-    if (!renderer.initialize()) return renderer.error();
-    if (!renderer.error().empty()) return renderer.error();
-    renderer.setPaneImages(paneImages);
-    renderer.setColourConfig(std::move(colour));
-    const std::string error = renderTiles(
-        renderer,
-        [&](glm::ivec4 tile) {
-            MaterialFrame f = materialFrame(project, width, height);
-            f.tile = tile;
-            return f;
-        },
-        project.colour, width, height, maxTile, out, progress);
-    if (warning) *warning = renderer.colourError();
-    renderer.release();
-    return error;
+    return renderWhole<MaterialRenderer>(
+        project, [&](MaterialRenderer& r) { r.setPaneImages(paneImages); },
+        [&] { return materialFrame(project, width, height); }, width, height, out, maxTile, std::move(colour),
+        warning, progress);
 }
 
 std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,

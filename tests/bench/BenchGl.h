@@ -4,6 +4,7 @@
 
 #include "DisplayTarget.h"
 #include "HeadlessGlContext.h"
+#include "ProjectSettings.h"
 
 #include <epoxy/gl.h>
 
@@ -28,5 +29,18 @@ inline render::HeadlessGlContext& context()
 }
 
 using render::DisplayTarget; // the window's framebuffer stand-in
+
+// Frames as the viewport draws them (scene, then the view transform into an RGBA8 framebuffer), each
+// ending with the GPU idle. `Renderer` is TerrainRenderer or MaterialRenderer, set up by the caller.
+template <class State, class Renderer, class Frame>
+void timeFrames(State& state, Renderer& renderer, const Frame& frame, const ColourSettings& colour)
+{
+    const DisplayTarget target(frame.width, frame.height, GL_RGBA8);
+    for (auto _ : state) {
+        renderer.renderScene(frame);
+        renderer.present(target.framebuffer, colour);
+        glFinish();
+    }
+}
 
 } // namespace strata::bench

@@ -84,13 +84,7 @@ void TerrainFrame(benchmark::State& state)
     renderer.setGpuMesher(&gpu);
     renderer.setColourConfig(render::ColourConfig::bundled());
     const int w = int(state.range(0)), h = int(state.range(1));
-    const bench::DisplayTarget target(w, h, GL_RGBA8); // as a window's framebuffer
-    const render::PreviewFrame f = render::terrainFrame(p, w, h);
-    for (auto _ : state) {
-        renderer.renderScene(f);
-        renderer.present(target.framebuffer, p.colour);
-        glFinish();
-    }
+    bench::timeFrames(state, renderer, render::terrainFrame(p, w, h), p.colour);
     renderer.release();
     gpu.release();
 }

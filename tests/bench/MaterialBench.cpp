@@ -34,13 +34,7 @@ void MaterialFrame(benchmark::State& state, ParallaxTechnique technique)
     renderer.setPaneImages(images);
     renderer.setColourConfig(render::ColourConfig::bundled());
     const int w = 1280, h = 720;
-    const bench::DisplayTarget target(w, h, GL_RGBA8); // as a window's framebuffer
-    const render::MaterialFrame f = render::materialFrame(p, w, h);
-    for (auto _ : state) {
-        renderer.renderScene(f);
-        renderer.present(target.framebuffer, p.colour);
-        glFinish();
-    }
+    bench::timeFrames(state, renderer, render::materialFrame(p, w, h), p.colour);
     renderer.release();
 }
 

@@ -2,7 +2,7 @@
 // above 1 (after OCIO's own tests/gpu/GPUUnitTest.h), and the config's fallbacks.
 
 #include "ColourConfig.h"
-#include "HeadlessGlContext.h"
+#include "HeadlessGlSuite.h"
 #include "OcioDisplayPass.h"
 
 #include <QTemporaryDir>
@@ -67,17 +67,7 @@ std::vector<float> throughGpu(const ColourConfig& config, const std::string& vie
     return out;
 }
 
-class ColourPipeline : public ::testing::Test {
-protected:
-    static void SetUpTestSuite()
-    {
-        unsetenv("DISPLAY");
-        context = new HeadlessGlContext;
-        ASSERT_TRUE(context->create()) << context->error();
-    }
-    static void TearDownTestSuite() { delete context; }
-    static inline HeadlessGlContext* context = nullptr;
-};
+using ColourPipeline = HeadlessGlSuite;
 
 TEST_F(ColourPipeline, BundledConfigHasTheDocumentedDisplaysAndViews)
 {

@@ -6,7 +6,7 @@
 #include "DensityEvaluation.h"
 #include "GpuDensity.h"
 #include "GpuTerrainMesher.h"
-#include "HeadlessGlContext.h"
+#include "HeadlessGlSuite.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
 
@@ -29,17 +29,7 @@ Project bundled(const char* name)
     return *r.project;
 }
 
-class GpuTerrain : public ::testing::Test {
-protected:
-    static void SetUpTestSuite()
-    {
-        unsetenv("DISPLAY");
-        context = new HeadlessGlContext;
-        ASSERT_TRUE(context->create()) << context->error();
-    }
-    static void TearDownTestSuite() { delete context; }
-    static inline HeadlessGlContext* context = nullptr;
-};
+using GpuTerrain = HeadlessGlSuite;
 
 // Quantised vertex positions, to match GPU vertices (seams repeated) with CPU vertices (welded).
 struct PositionIndex {

@@ -2,7 +2,7 @@
 // EGL: random points and view/light directions over a height map with smooth bumps and hard steps; the
 // shader's shifted uv, depth and self-shadow rendered to a float target and compared per technique.
 
-#include "HeadlessGlContext.h"
+#include "HeadlessGlSuite.h"
 #include "ParallaxReference.h"
 #include "ShaderProgram.h"
 
@@ -68,17 +68,8 @@ GLuint floatTexture(GLenum format, int w, int h, GLenum channels, const float* d
     return t;
 }
 
-class ParallaxParity : public ::testing::Test {
+class ParallaxParity : public HeadlessGlSuite {
 protected:
-    static void SetUpTestSuite()
-    {
-        unsetenv("DISPLAY");
-        context = new HeadlessGlContext;
-        ASSERT_TRUE(context->create()) << context->error();
-    }
-    static void TearDownTestSuite() { delete context; }
-    static inline HeadlessGlContext* context = nullptr;
-
     // The shader's (uv, depth, shadow) for every probe.
     static std::vector<glm::vec4> runShader(const HeightImage& heights, const std::vector<Probe>& probes,
                                             const ParallaxInputs& in)
