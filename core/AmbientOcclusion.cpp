@@ -51,8 +51,8 @@ std::vector<glm::vec3> aoDirections(int n)
     return dirs;
 }
 
-void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& density, const AoSettings& s,
-                             Mesh& mesh, int threads, const CancelFlag* cancel)
+void computeAmbientOcclusion(const ScalarField& field, const AoSettings& s, Mesh& mesh, int threads,
+                             const CancelFlag* cancel)
 {
     mesh.ao.assign(mesh.vertexCount(), 1.0f);
     if (s.strength <= 0.0f || s.rays <= 0 || mesh.vertexCount() == 0) return;
@@ -67,7 +67,6 @@ void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& dens
     parallelFor(
         chunks, threads,
         [&](size_t c) {
-            const DensityKernel local = density;
             const size_t end = std::min(mesh.vertexCount(), (c + 1) * kChunk);
             for (size_t v = c * kChunk; v < end; ++v) {
                 const glm::vec3 p = mesh.positions[v];
@@ -77,15 +76,20 @@ void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& dens
                     // Rays into the rock are blocked by definition; count only the hemisphere above.
                     if (glm::dot(d, n) <= 0.0f) continue;
                     ++counted;
-                    bool blocked = false;
-                    for (int i = 0; i < kShortSamples && !blocked; ++i) {
+                    // A ray that leaves the volume escapes (the volume is convex: it never comes back).
+                    bool blocked = false, escaped = false;
+                    for (int i = 0; i < kShortSamples && !blocked && !escaped; ++i) {
                         const float t = start + (shortReach - start) * float(i + 1) / float(kShortSamples);
-                        blocked = sampleField(field, local, p + d * t) > 0.0f;
+                        const glm::vec3 q = p + d * t;
+                        escaped = !insideGrid(field.geometry, q);
+                        blocked = !escaped && sampleField(field, q) > 0.0f;
                     }
-                    for (int i = 0; i < kLongSamples && !blocked; ++i) {
+                    for (int i = 0; i < kLongSamples && !blocked && !escaped; ++i) {
                         const float t =
                             shortReach + (longReach - shortReach) * float(i + 1) / float(kLongSamples);
-                        blocked = sampleField(coarse, local, p + d * t) > 0.0f;
+                        const glm::vec3 q = p + d * t;
+                        escaped = !insideGrid(field.geometry, q);
+                        blocked = !escaped && sampleField(coarse, q) > 0.0f;
                     }
                     open += blocked ? 0 : 1;
                 }

@@ -5,12 +5,12 @@
 // vertex's openness is the fraction of rays that escape.
 //
 // Geiss takes long-range samples from the density function because a GPU block's texture holds only the
-// block and a margin. The CPU has the whole volume sampled, so inside it both ranges read the sampled
-// field (trilinear: exact at grid points, within the mesher's own resolution elsewhere) and only samples
-// outside the volume evaluate the function; on the default project that is ~10x faster than evaluating
-// the function for every long-range sample (docs/benchmarks.md).
+// block and a margin, in a world without end. Here the whole volume is sampled and it is all there is to
+// see, so both ranges read the sampled field (trilinear: exact at grid points, within the mesher's own
+// resolution elsewhere), long ones a 4x-subsampled copy, and a ray that leaves the volume escapes. On the
+// default project that is ~10x faster than evaluating the function for every long-range sample
+// (docs/benchmarks.md). The GPU path (shaders/mc_vertices.comp) does the same arithmetic.
 
-#include "DensityKernel.h"
 #include "Mesh.h"
 #include "ParallelFor.h"
 #include "ProjectSettings.h"
@@ -44,9 +44,10 @@ AoRayPlan aoRayPlan(const AoSettings& settings, float voxel);
 std::vector<glm::vec3> aoDirections(int n);
 
 // Fills mesh.ao (one value per vertex, 1 = open) from the field the mesh was made from. A cancelled run
-// leaves some values at 1.
-void computeAmbientOcclusion(const ScalarField& field, const DensityKernel& density,
-                             const AoSettings& settings, Mesh& mesh, int threads = 0,
-                             const CancelFlag* cancel = nullptr);
+// leaves some values at 1. A ray that leaves the volume is open: only the volume is drawn, so only what is
+// drawn shades what is drawn (the density function beyond, say a cascades body cut by the volume's side,
+// would darken walls with rock nobody sees, and evaluating it costs as much as the rest of the occlusion).
+void computeAmbientOcclusion(const ScalarField& field, const AoSettings& settings, Mesh& mesh,
+                             int threads = 0, const CancelFlag* cancel = nullptr);
 
 } // namespace strata

@@ -23,13 +23,18 @@ void evaluateDensity(const DensityKernel& density, const GridGeometry& geometry,
         cancel);
 }
 
-float sampleField(const ScalarField& field, const DensityKernel& density, glm::vec3 p)
+bool insideGrid(const GridGeometry& g, glm::vec3 p)
 {
-    const GridGeometry& g = field.geometry;
     const glm::vec3 u = (p - g.origin) * (1.0f / g.spacing);
     const glm::vec3 top = glm::vec3(g.points - 1);
-    if (!(u.x >= 0.0f && u.y >= 0.0f && u.z >= 0.0f && u.x <= top.x && u.y <= top.y && u.z <= top.z))
-        return density(p);
+    return u.x >= 0.0f && u.y >= 0.0f && u.z >= 0.0f && u.x <= top.x && u.y <= top.y && u.z <= top.z;
+}
+
+float sampleField(const ScalarField& field, glm::vec3 p)
+{
+    const GridGeometry& g = field.geometry;
+    const glm::vec3 u =
+        glm::clamp((p - g.origin) * (1.0f / g.spacing), glm::vec3(0.0f), glm::vec3(g.points - 1));
     // u >= 0, so truncation is floor; the top sample interpolates within the last cell.
     const int i = std::min(int(u.x), g.points.x - 2), j = std::min(int(u.y), g.points.y - 2),
               k = std::min(int(u.z), g.points.z - 2);

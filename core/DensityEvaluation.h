@@ -11,7 +11,12 @@ namespace strata {
 void evaluateDensity(const DensityKernel& density, const GridGeometry& geometry, ScalarField& out,
                      int threads = 0, const CancelFlag* cancel = nullptr);
 
-// Trilinear sample of a field at a world position; positions outside the grid fall back to `density`.
-float sampleField(const ScalarField& field, const DensityKernel& density, glm::vec3 p);
+// Trilinear sample of a field at a world position. Positions beyond the grid read its nearest point on
+// the grid's boundary, as a GL_CLAMP_TO_EDGE texture does.
+float sampleField(const ScalarField& field, glm::vec3 p);
+
+// Whether a world position lies in the grid's box (its sample points' span), in the arithmetic of
+// sampleField and of the GPU's occlusion rays (shaders/mc_vertices.comp).
+bool insideGrid(const GridGeometry& geometry, glm::vec3 p);
 
 } // namespace strata

@@ -91,10 +91,15 @@ DensityUniforms makeDensityUniforms(const DensitySettings& s)
         const Pillar& p = s.pillars[size_t(i)];
         u.pillars[i] = glm::vec4(p.x, p.z, p.strength, 0.0f);
     }
-    for (int i = 0; i < u.octaveCount; ++i) {
-        const NoiseOctave& o = s.octaves[size_t(i)];
-        u.octaves[i] = glm::vec4(o.frequency, o.amplitude, float(o.volume),
-                                 o.target == NoiseTarget::Warp ? STRATA_TARGET_WARP : STRATA_TARGET_DENSITY);
+    // Warp octaves first, then density octaves, each in the project's order (the sums keep their order).
+    int next = 0;
+    for (const NoiseTarget target : {NoiseTarget::Warp, NoiseTarget::Density}) {
+        for (int i = 0; i < u.octaveCount; ++i) {
+            const NoiseOctave& o = s.octaves[size_t(i)];
+            if (o.target != target) continue;
+            u.octaves[next++] = glm::vec4(o.frequency, o.amplitude, float(o.volume), 0.0f);
+        }
+        if (target == NoiseTarget::Warp) u.warpOctaveCount = next;
     }
     return u;
 }

@@ -26,7 +26,8 @@ bool TerrainBuilder::buildMesh(const Project& project, Mesh& out, TerrainBuildSt
     if (cancelled(cancel)) return false;
 
     t0 = std::chrono::steady_clock::now();
-    const MeshStats ms = mesher_.meshInto(field_, {threads, project.grid.voxelsPerBlock, cancel, project.mesh.interpolation}, out);
+    const MeshStats ms = mesher_.meshInto(
+        field_, {threads, project.grid.voxelsPerBlock, cancel, project.mesh.interpolation}, out);
     stats.meshMs = msSince(t0);
     stats.blocks = ms.blocks;
     return !cancelled(cancel);
@@ -37,7 +38,7 @@ bool TerrainBuilder::buildOcclusion(const Project& project, Mesh& mesh, TerrainB
 {
     if (!density_) return false;
     const auto t0 = std::chrono::steady_clock::now();
-    computeAmbientOcclusion(field_, *density_, project.ao, mesh, threads, cancel);
+    computeAmbientOcclusion(field_, project.ao, mesh, threads, cancel);
     stats.aoMs = msSince(t0);
     return !cancelled(cancel);
 }

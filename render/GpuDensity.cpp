@@ -19,26 +19,35 @@ void GpuDensity::update(const DensitySettings& settings)
     const NoiseVolumes volumes(uint32_t(settings.seed));
     constexpr size_t volumeBytes = size_t(NoiseVolumes::kTexels) * 4 * sizeof(float);
     if (!noise_) glGenBuffers(1, &noise_);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, noise_);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(volumeBytes * NoiseVolumes::kVolumes), nullptr,
+    glBindBuffer(GL_TEXTURE_BUFFER, noise_);
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(volumeBytes * NoiseVolumes::kVolumes), nullptr,
                  GL_STATIC_DRAW);
     for (int v = 0; v < NoiseVolumes::kVolumes; ++v)
-        glBufferSubData(GL_SHADER_STORAGE_BUFFER, GLintptr(volumeBytes * size_t(v)), GLsizeiptr(volumeBytes),
+        glBufferSubData(GL_TEXTURE_BUFFER, GLintptr(volumeBytes * size_t(v)), GLsizeiptr(volumeBytes),
                         volumes.texels(v));
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    if (!noiseTexture_) {
+        glGenTextures(1, &noiseTexture_);
+        glBindTexture(GL_TEXTURE_BUFFER, noiseTexture_);
+        glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, noise_);
+        glBindTexture(GL_TEXTURE_BUFFER, 0);
+    }
 }
 
 void GpuDensity::bind() const
 {
     glBindBufferBase(GL_UNIFORM_BUFFER, kUniformBinding, uniformBuffer_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kNoiseBinding, noise_);
+    glActiveTexture(GL_TEXTURE0 + kNoiseUnit);
+    glBindTexture(GL_TEXTURE_BUFFER, noiseTexture_);
+    glActiveTexture(GL_TEXTURE0);
 }
 
 void GpuDensity::release()
 {
     if (uniformBuffer_) glDeleteBuffers(1, &uniformBuffer_);
     if (noise_) glDeleteBuffers(1, &noise_);
-    uniformBuffer_ = noise_ = 0;
+    if (noiseTexture_) glDeleteTextures(1, &noiseTexture_);
+    uniformBuffer_ = noise_ = noiseTexture_ = 0;
     seed_ = -1;
 }
 
@@ -71,7 +80,7 @@ std::vector<float> evaluateDensityOnGpu(const DensitySettings& settings, const s
     glDispatchCompute(GLuint((points.size() + 63) / 64), 1, 1);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     std::vector<float> out(points.size());
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[1]); // bind() moved the generic binding to the noise
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[1]);
     glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(out.size() * sizeof(float)), out.data());
     glUseProgram(0);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);

@@ -1,6 +1,6 @@
 #pragma once
 // The density function's inputs on the GPU: the parameters as a std140 uniform buffer and the project's
-// noise volumes as a storage buffer (density_gpu.glsl filters them as NoiseVolumes does on the CPU).
+// noise volumes as an RGBA32F buffer texture (density_gpu.glsl filters them as NoiseVolumes does on the CPU).
 // Programs that include shaders/density_gpu.glsl read them after bind().
 
 #include "DensitySettings.h"
@@ -17,9 +17,9 @@ namespace strata::render {
 
 class GpuDensity {
 public:
-    // The uniform and storage buffer bindings density_gpu.glsl declares.
+    // The uniform buffer binding and the texture unit density_gpu.glsl declares.
     static constexpr GLuint kUniformBinding = 0;
-    static constexpr GLuint kNoiseBinding = 0;
+    static constexpr GLuint kNoiseUnit = 15;
 
     // With a context current; regenerates the noise only when the seed changes.
     void update(const DensitySettings& settings);
@@ -28,7 +28,7 @@ public:
 
 private:
     GLuint uniformBuffer_ = 0;
-    GLuint noise_ = 0;
+    GLuint noise_ = 0, noiseTexture_ = 0;
     int seed_ = -1;
 };
 

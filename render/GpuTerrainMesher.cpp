@@ -25,6 +25,8 @@ constexpr GLuint kJobsBinding = 1, kCountersBinding = 2, kFieldBinding = 3, kVer
 constexpr GLintptr kVertexDispatchOffset = 16;
 constexpr size_t kVertexListHeader = 32, kVertexListItem = 16;
 constexpr GLuint kTablesBinding = 1;
+// Texture units of the buffer textures the passes read the field and its coarse copy through.
+constexpr GLuint kFieldUnit = 14, kCoarseUnit = 13;
 constexpr size_t kCounterStride = 4; // uints per block in the counters buffer
 
 // shaders/mc_triangles.comp's MarchingCubesTables block, std140.
@@ -68,6 +70,24 @@ GLuint makeBuffer()
     return b;
 }
 
+// (Re)allocates a float buffer and points its R32F buffer texture at it.
+void allocateFloatBuffer(GLuint buffer, GLuint texture, size_t bytes)
+{
+    glBindBuffer(GL_TEXTURE_BUFFER, buffer);
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(bytes), nullptr, GL_DYNAMIC_COPY);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, GL_R32F, buffer);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+}
+
+void bindBufferTexture(GLuint unit, GLuint texture)
+{
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    glActiveTexture(GL_TEXTURE0);
+}
+
 void deleteBuffer(GLuint& b)
 {
     if (b) glDeleteBuffers(1, &b);
@@ -86,15 +106,17 @@ bool GpuTerrainMesher::initialize()
         error_ = "GPU marching cubes needs OpenGL 4.3 compute shaders";
         return false;
     }
+    softwareRenderer_ = isSoftwareRenderer(glRendererName());
     for (auto [program, name] :
          {std::pair{&densityPass_, "mc_density.comp"}, std::pair{&coarsePass_, "mc_coarse.comp"},
           std::pair{&edgePass_, "mc_edges.comp"}, std::pair{&dispatchPass_, "mc_dispatch.comp"},
-          std::pair{&vertexPass_, "mc_vertices.comp"}, std::pair{&trianglePass_, "mc_triangles.comp"}}) {
+          std::pair{&trianglePass_, "mc_triangles.comp"}}) {
         if (!program->buildCompute(name)) {
             error_ = program->error();
             return false;
         }
     }
+    if (!vertexPass().valid()) return false;
     GpuTables t{};
     for (int c = 0; c < 256; ++c) {
         uint64_t edges = ~uint64_t(0);
@@ -121,8 +143,9 @@ bool GpuTerrainMesher::initialize()
     glBindBuffer(GL_UNIFORM_BUFFER, 0);
     field_ = makeBuffer();
     coarse_ = makeBuffer();
+    glGenTextures(1, &fieldTexture_);
+    glGenTextures(1, &coarseTexture_);
     vertexList_ = makeBuffer();
-    softwareRenderer_ = isSoftwareRenderer(glRendererName());
     aoDirections_ = makeBuffer();
     jobs_ = makeBuffer();
     counters_ = makeBuffer();
@@ -144,6 +167,16 @@ bool GpuTerrainMesher::longRangeFromFunction() const
     return limits_.longRange == L::Function || (limits_.longRange == L::Auto && !softwareRenderer_);
 }
 
+const ShaderProgram& GpuTerrainMesher::vertexPass()
+{
+    const bool function = longRangeFromFunction();
+    ShaderProgram& p = vertexPasses_[function ? 1 : 0];
+    if (!p.valid() && !p.buildCompute("mc_vertices.comp", std::string("#define STRATA_LONG_RANGE_FUNCTION ") +
+                                                              (function ? "1" : "0") + "\n"))
+        error_ = p.error();
+    return p;
+}
+
 glm::ivec3 GpuTerrainMesher::blockCoord(int block) const
 {
     return {block % blocks_.x, (block / blocks_.x) % blocks_.y, block / (blocks_.x * blocks_.y)};
@@ -162,8 +195,9 @@ bool GpuTerrainMesher::configure(const Project& project)
     if (limits_.maxBatchBlocks > 0) batch_ = std::min(batch_, limits_.maxBatchBlocks);
 
     const size_t fieldBytes = geometry_.pointCount() * sizeof(float);
-    GLint64 maxBlock = 0;
+    GLint64 maxBlock = 0, maxTexels = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+    glGetInteger64v(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
     if (fieldBytes > size_t(maxBlock)) {
         error_ = "the grid's " + std::to_string(fieldBytes >> 20) +
                  " MiB of density samples exceed this "
@@ -171,9 +205,14 @@ bool GpuTerrainMesher::configure(const Project& project)
                  std::to_string(maxBlock >> 20) + " MiB)";
         return false;
     }
+    if (geometry_.pointCount() > size_t(maxTexels)) {
+        error_ = "the grid's " + std::to_string(geometry_.pointCount()) +
+                 " density samples exceed this driver's largest buffer texture (" +
+                 std::to_string(maxTexels) + " texels)";
+        return false;
+    }
     if (fieldBytes != fieldBytes_) {
-        glBindBuffer(GL_SHADER_STORAGE_BUFFER, field_);
-        glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(fieldBytes), nullptr, GL_DYNAMIC_COPY);
+        allocateFloatBuffer(field_, fieldTexture_, fieldBytes);
         fieldBytes_ = fieldBytes;
     }
     density_.update(project.density);
@@ -184,8 +223,7 @@ bool GpuTerrainMesher::configure(const Project& project)
     coarseGeometry_.spacing = geometry_.spacing * float(stride); // as core's subsample() rounds it
     const size_t coarseBytes = coarseGeometry_.pointCount() * sizeof(float);
     if (coarseBytes != coarseBytes_) {
-        glBindBuffer(GL_SHADER_STORAGE_BUFFER, coarse_);
-        glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(coarseBytes), nullptr, GL_DYNAMIC_COPY);
+        allocateFloatBuffer(coarse_, coarseTexture_, coarseBytes);
         coarseBytes_ = coarseBytes;
     }
 
@@ -254,7 +292,7 @@ int GpuTerrainMesher::request(const Project& project)
         if (fieldKeys_[size_t(b)] != fieldKeys[size_t(b)]) unsampled.push_back(b);
     }
     if (dirty.empty()) return 0;
-    startBuild(std::move(keys), dirty);
+    startBuild(std::move(keys), dirty, unsampled);
     build_.fieldKeys = std::move(fieldKeys);
     build_.densityQueue = std::move(unsampled);
     build_.sampled = int(build_.densityQueue.size());
@@ -266,10 +304,11 @@ void GpuTerrainMesher::rebuildBlock(int block)
     if (build_.active || block < 0 || size_t(block) >= state_.size()) return;
     std::vector<uint64_t> keys(state_.size());
     for (size_t b = 0; b < state_.size(); ++b) keys[b] = state_[b].key;
-    startBuild(std::move(keys), {block});
+    startBuild(std::move(keys), {block}, {});
 }
 
-void GpuTerrainMesher::startBuild(std::vector<uint64_t> keys, const std::vector<int>& blocks)
+void GpuTerrainMesher::startBuild(std::vector<uint64_t> keys, const std::vector<int>& blocks,
+                                  const std::vector<int>& resampled)
 {
     build_ = Build{};
     build_.active = true;
@@ -277,24 +316,41 @@ void GpuTerrainMesher::startBuild(std::vector<uint64_t> keys, const std::vector<
     build_.keys = std::move(keys);
     build_.queue = blocks;
     build_.rebuilt = blocks;
-    // Blocks kept are copied as they are; blocks rebuilt get room for a quarter more than they had (an
-    // edit changes a mesh a little), or a guess from the block's size when they never had a mesh.
+    // Blocks kept are copied as they are. A block rebuilt from the same samples (an edit of the occlusion
+    // or the interpolation) makes as many vertices and triangles as before. New samples can move the
+    // surface anywhere, so such a block gets half as much again as it had, and at least half as much again
+    // as the mean block with a surface had: a block that was nearly empty may now hold a cliff, and a run
+    // again costs ~10 % of a full rebuild. A block that never had a mesh gets a guess from its size.
     const size_t n = state_.size();
     std::vector<uint32_t> vertexNeed(n), indexNeed(n);
     std::vector<Range> frontRanges(n);
-    std::vector<bool> copy(n, true);
+    std::vector<bool> copy(n, true), resample(n, false);
+    uint64_t surfaceVertices = 0, surfaceIndices = 0, surfaceBlocks = 0;
     for (size_t b = 0; b < n; ++b) {
         vertexNeed[b] = state_[b].vertices;
         indexNeed[b] = state_[b].indices;
         frontRanges[b] = state_[b].range;
+        surfaceVertices += state_[b].vertices;
+        surfaceIndices += state_[b].indices;
+        surfaceBlocks += state_[b].indices > 0 ? 1 : 0;
     }
+    for (int b : resampled) resample[size_t(b)] = true;
+    const auto meanVertices = uint32_t(surfaceVertices / std::max<uint64_t>(surfaceBlocks, 1));
+    const auto meanIndices = uint32_t(surfaceIndices / std::max<uint64_t>(surfaceBlocks, 1));
     const auto fresh = uint32_t(limits_.initialVerticesPerFace * float((cells_ + 1) * (cells_ + 1)));
     for (int b : blocks) {
         const BlockState& s = state_[size_t(b)];
-        const bool seen = s.key != 0;
         copy[size_t(b)] = false;
-        vertexNeed[size_t(b)] = seen ? s.vertices + s.vertices / 4 + 256 : fresh;
-        indexNeed[size_t(b)] = seen ? s.indices + s.indices / 4 + 1536 : fresh * 6;
+        if (s.key == 0) {
+            vertexNeed[size_t(b)] = fresh;
+            indexNeed[size_t(b)] = fresh * 6;
+        } else if (!resample[size_t(b)]) {
+            vertexNeed[size_t(b)] = s.vertices;
+            indexNeed[size_t(b)] = s.indices;
+        } else {
+            vertexNeed[size_t(b)] = std::max(s.vertices, meanVertices) * 3 / 2 + 256;
+            indexNeed[size_t(b)] = std::max(s.indices, meanIndices) * 3 / 2 + 1536;
+        }
     }
     layoutBackPool(vertexNeed, indexNeed, &front_, &frontRanges, copy);
 }
@@ -315,13 +371,15 @@ void GpuTerrainMesher::layoutBackPool(const std::vector<uint32_t>& vertexNeed,
         vertices += vertexNeed[b];
         indices += indexNeed[b];
     }
-    // Copying from the back pool into itself would overlap: a grown layout always gets new buffers.
+    // Copying from the back pool into itself would overlap: a grown layout always gets new buffers, with
+    // room to grow by half again, so that the next builds reuse them (fresh pages cost ~10 us per 4 KiB on
+    // first touch here: ~70 ms for the default project's pools).
     Pool old{};
     if (source == &back_ || back_.vertexCapacity < vertices || back_.indexCapacity < indices) {
         old = back_;
         back_ = Pool{};
-        back_.vertexCapacity = std::max<size_t>(vertices + vertices / 8, 1);
-        back_.indexCapacity = std::max<size_t>(indices + indices / 8, 1);
+        back_.vertexCapacity = std::max<size_t>(vertices + vertices / 2, 1);
+        back_.indexCapacity = std::max<size_t>(indices + indices / 2, 1);
         back_.vertices = makeBuffer();
         glBindBuffer(GL_COPY_WRITE_BUFFER, back_.vertices);
         glBufferData(GL_COPY_WRITE_BUFFER, GLsizeiptr(back_.vertexCapacity * sizeof(TerrainVertex)), nullptr,
@@ -375,6 +433,8 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJobsBinding, jobs_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCountersBinding, counters_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kFieldBinding, field_);
+    bindBufferTexture(kFieldUnit, fieldTexture_);
+    bindBufferTexture(kCoarseUnit, coarseTexture_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVerticesBinding, back_.vertices);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeVertexBinding, edgeVertex_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kIndicesBinding, back_.indices);
@@ -396,7 +456,7 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     if (densityPass) {
         for (int b : blocks) fieldKeys_[size_t(b)] = build_.fieldKeys[size_t(b)];
         run(densityPass_, cells_ + 1);
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
         glUseProgram(0);
         return;
     }
@@ -408,7 +468,7 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
         glUniform1i(cp.uniform("u_coarseStride"), AoRayPlan::kLongRangeStride);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCoarseBinding, coarse_);
         glDispatchCompute(GLuint((coarseGeometry_.pointCount() + kGroupSize - 1) / kGroupSize), 1, 1);
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
         build_.coarseStale = false;
     }
     // The list holds at most the vertices the batch's ranges can take.
@@ -436,7 +496,7 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
 
     const glm::vec3 h = geometry_.spacing;
     const AoRayPlan plan = aoRayPlan(ao_, std::min({h.x, h.y, h.z}));
-    const ShaderProgram& vp = vertexPass_;
+    const ShaderProgram& vp = vertexPass();
     use(vp);
     const glm::vec3 halfInverse = 0.5f / h, inverse = 1.0f / h; // as the CPU rounds them
     glUniform3fv(vp.uniform("u_halfInverseSpacing"), 1, &halfInverse.x);
@@ -450,7 +510,6 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     glUniform1f(vp.uniform("u_aoShortReach"), plan.shortReach);
     glUniform1f(vp.uniform("u_aoLongReach"), plan.longReach);
     glUniform1f(vp.uniform("u_aoStrength"), ao_.strength);
-    glUniform1i(vp.uniform("u_longRangeFunction"), longRangeFromFunction() ? 1 : 0);
     glUniform3iv(vp.uniform("u_coarsePoints"), 1, &coarseGeometry_.points.x);
     const glm::vec3 coarseInverse = 1.0f / coarseGeometry_.spacing;
     glUniform3fv(vp.uniform("u_coarseInverseSpacing"), 1, &coarseInverse.x);
@@ -640,12 +699,16 @@ void GpuTerrainMesher::release()
     coarsePass_.release();
     edgePass_.release();
     dispatchPass_.release();
-    vertexPass_.release();
+    for (ShaderProgram& p : vertexPasses_) p.release();
     trianglePass_.release();
     density_.release();
     for (GLuint* b : {&tables_, &aoDirections_, &jobs_, &counters_, &edgeVertex_, &commands_, &field_,
                       &coarse_, &vertexList_})
         deleteBuffer(*b);
+    for (GLuint* t : {&fieldTexture_, &coarseTexture_}) {
+        if (*t) glDeleteTextures(1, t);
+        *t = 0;
+    }
     if (vao_) glDeleteVertexArrays(1, &vao_);
     vao_ = 0;
     edgeVertexBytes_ = countersBytes_ = fieldBytes_ = vertexListBytes_ = coarseBytes_ = 0;

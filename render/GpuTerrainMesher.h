@@ -110,7 +110,9 @@ private:
     };
 
     bool configure(const Project& project);
-    void startBuild(std::vector<uint64_t> keys, const std::vector<int>& blocks);
+    // `resampled`: the blocks among `blocks` whose samples change.
+    void startBuild(std::vector<uint64_t> keys, const std::vector<int>& blocks,
+                    const std::vector<int>& resampled);
     void layoutBackPool(const std::vector<uint32_t>& vertexNeed, const std::vector<uint32_t>& indexNeed,
                         const Pool* copyFrom, const std::vector<Range>* copyRanges,
                         const std::vector<bool>& copyBlock);
@@ -124,9 +126,14 @@ private:
     Limits limits_;
     std::string error_;
     GpuDensity density_;
-    ShaderProgram densityPass_, coarsePass_, edgePass_, dispatchPass_, vertexPass_, trianglePass_;
+    // The vertex pass for the current long-range choice, built on first use.
+    const ShaderProgram& vertexPass();
+
+    ShaderProgram densityPass_, coarsePass_, edgePass_, dispatchPass_, trianglePass_;
+    ShaderProgram vertexPasses_[2]; // long occlusion rays from the coarse field, from the density function
     GLuint tables_ = 0, aoDirections_ = 0, jobs_ = 0, counters_ = 0, edgeVertex_ = 0, commands_ = 0;
     GLuint field_ = 0, coarse_ = 0, vertexList_ = 0, vao_ = 0;
+    GLuint fieldTexture_ = 0, coarseTexture_ = 0; // R32F buffer textures over field_ and coarse_
     bool softwareRenderer_ = false;
     size_t edgeVertexBytes_ = 0, countersBytes_ = 0, fieldBytes_ = 0, vertexListBytes_ = 0, coarseBytes_ = 0;
     GridGeometry coarseGeometry_;

@@ -13,11 +13,9 @@
 vec3 strata_warp(vec3 p)
 {
     vec3 q = p;
-    for (int i = 0; i < u_density.octaveCount; i++) {
+    for (int i = 0; i < u_density.warpOctaveCount; i++) {
         vec4 o = u_density.octaves[i];
-        if (o.w == STRATA_TARGET_WARP) {
-            q += o.y * vec3(strata_noise(int(o.z), p * o.x));
-        }
+        q += o.y * vec3(strata_noise(int(o.z), p * o.x));
     }
     return q;
 }
@@ -25,11 +23,9 @@ vec3 strata_warp(vec3 p)
 float strata_detail(vec3 q)
 {
     float f = 0.0f;
-    for (int i = 0; i < u_density.octaveCount; i++) {
+    for (int i = u_density.warpOctaveCount; i < u_density.octaveCount; i++) {
         vec4 o = u_density.octaves[i];
-        if (o.w == STRATA_TARGET_DENSITY) {
-            f += o.y * strata_noise(int(o.z), q * o.x).x;
-        }
+        f += o.y * strata_noise(int(o.z), q * o.x).x;
     }
     return f;
 }

@@ -1,11 +1,12 @@
 // The density function for GPU programs: its parameters as a std140 uniform block (binding 0) and the
-// four noise volumes as a storage buffer (binding 0), both bound by render/GpuDensity, then the one
-// density source shared with the CPU.
+// four noise volumes as one RGBA32F buffer texture (texture unit 15), both bound by render/GpuDensity, then
+// the one density source shared with the CPU.
 //
 // The noise is filtered here rather than by a sampler3D: the same arithmetic as core/NoiseVolumes.cpp
 // (GL_LINEAR + GL_REPEAT semantics), so CPU and GPU agree to float rounding on every driver (NVIDIA's
-// texture units blend with 8-bit weights), and llvmpipe runs buffer loads ~10x faster than its software
-// texture sampler.
+// texture units blend with 8-bit weights). Texels are fetched from a buffer texture, not a storage
+// buffer: llvmpipe fetches a vec4 texel ~3x faster that way (a storage buffer load is a bounds-checked
+// loop over the lanes there), and texelFetch is exact everywhere.
 #include "density_uniforms.glsl"
 
 layout(std140, binding = 0) uniform DensityBlock
@@ -13,14 +14,12 @@ layout(std140, binding = 0) uniform DensityBlock
     DensityUniforms u_density;
 };
 
-layout(std430, binding = 0) readonly buffer NoiseTexels
-{
-    vec4 u_noiseTexels[]; // STRATA_NOISE_VOLUMES volumes of 16^3 RGBA texels, x fastest
-};
+// STRATA_NOISE_VOLUMES volumes of 16^3 RGBA texels, x fastest.
+layout(binding = 15) uniform samplerBuffer u_noiseTexels;
 
 vec4 strata_noiseTexel(int base, int x, int y, int z)
 {
-    return u_noiseTexels[base + (z * 16 + y) * 16 + x];
+    return texelFetch(u_noiseTexels, base + (z * 16 + y) * 16 + x);
 }
 
 vec4 strata_noise(int volume, vec3 p)

@@ -13,13 +13,10 @@
 #define STRATA_PRESET_CASCADES 2
 #define STRATA_PRESET_TERRAIN 3
 
-#define STRATA_TARGET_WARP 0.0f
-#define STRATA_TARGET_DENSITY 1.0f
-
 struct DensityUniforms {
     int preset;
     int pillarCount;
-    int octaveCount;
+    int octaveCount;     // octaves[0, warpOctaveCount) warp the position, the rest add detail
     int floorEnabled;
 
     vec4 centreRadius; // xyz: sphere/torus centre, w: sphere radius
@@ -41,11 +38,14 @@ struct DensityUniforms {
 
     float floorStrength;
     float epsilon; // added to every distance so no sample is infinite or NaN
-    float reserved0;
+    int warpOctaveCount;
     float reserved1;
 
     vec4 pillars[STRATA_MAX_PILLARS]; // x: world x, y: world z, z: strength
-    vec4 octaves[STRATA_MAX_OCTAVES]; // x: frequency, y: amplitude, z: noise volume, w: target
+    // x: frequency, y: amplitude, z: noise volume; warp octaves first, each target in the project's order.
+    // Two loops over ranges rather than one loop with a test of the target: llvmpipe runs both sides of
+    // every if, so a test would sample every octave's noise twice.
+    vec4 octaves[STRATA_MAX_OCTAVES];
 };
 
 #endif

@@ -27,10 +27,14 @@ layout(std430, binding = 4) buffer VertexList
     uvec4 u_vertexList[];
 };
 
-layout(std430, binding = 3) buffer Field
+// The grid's samples, x fastest (core's ScalarField layout): written by the density pass as a storage
+// buffer, read by the others through an R32F buffer texture over the same buffer (texture unit 14), which
+// llvmpipe fetches ~2x faster than a storage buffer load (a bounds-checked loop over the lanes there).
+layout(std430, binding = 3) writeonly buffer Field
 {
-    float u_field[]; // the grid's samples, x fastest (core's ScalarField layout)
+    float u_field[];
 };
+layout(binding = 14) uniform samplerBuffer u_fieldTexels;
 
 uniform ivec3 u_points;       // grid sample points per axis
 uniform vec3 u_gridOrigin;
@@ -39,7 +43,7 @@ uniform int u_cells;          // cells per block side
 
 float strata_fieldAt(ivec3 g)
 {
-    return u_field[(g.z * u_points.y + g.y) * u_points.x + g.x];
+    return texelFetch(u_fieldTexels, (g.z * u_points.y + g.y) * u_points.x + g.x).x;
 }
 
 // This invocation's block-local coordinate and job, for a one-dimensional dispatch over extent^3 items per

@@ -2,8 +2,13 @@
 // Pass 3 of GPU marching cubes: the vertices pass 2 listed, one per invocation, each shared by the cells
 // of its block around its edge. Linear interpolation on the edge (or its midpoint), normal from the interpolated
 // central-difference gradient, ambient occlusion by rays through the density (Geiss, GPU Gems 3 ch. 1):
-// short-range samples from the sampled field, long-range samples of the density function. Each step is
-// the CPU's arithmetic (core/MarchingCubesMesher.cpp, core/AmbientOcclusion.cpp).
+// short-range samples from the sampled field, long-range samples of the density function (hardware) or of
+// a 4x-subsampled copy of the field (llvmpipe, and the CPU); a ray that leaves the volume escapes.
+// Each step is the CPU's arithmetic (core/MarchingCubesMesher.cpp, core/AmbientOcclusion.cpp).
+//
+// STRATA_LONG_RANGE_FUNCTION (0 or 1, defined by render/GpuTerrainMesher) picks the long-range source at
+// compile time: llvmpipe runs both sides of every if, even one on a uniform, so a density function behind
+// a uniform switch would cost its full price on every sample there.
 layout(local_size_x = 64) in;
 
 #include "density_gpu.glsl"
@@ -18,12 +23,9 @@ layout(std430, binding = 6) readonly buffer AoDirections
     vec4 u_aoDirections[];
 };
 
-// Long rays: every 4th sample (llvmpipe) or the density function itself (Geiss; GPUs).
-layout(std430, binding = 7) readonly buffer CoarseField
-{
-    float u_coarse[];
-};
-uniform bool u_longRangeFunction;
+// Long rays without the density function: every 4th sample of the field (mc_coarse.comp's buffer, as an
+// R32F buffer texture).
+layout(binding = 13) uniform samplerBuffer u_coarseTexels;
 uniform ivec3 u_coarsePoints;
 uniform vec3 u_coarseInverseSpacing;
 
@@ -42,8 +44,9 @@ uniform float u_aoStrength;
 float gradientAxis(ivec3 g, ivec3 e, int i, int n, float halfInverse)
 {
     bool lo = i > 0, hi = i < n - 1;
-    float fp = hi ? strata_fieldAt(g + e) : strata_fieldAt(g);
-    float fm = lo ? strata_fieldAt(g - e) : strata_fieldAt(g);
+    // One fetch each: a select of two fetches would make both on every lane.
+    float fp = strata_fieldAt(hi ? g + e : g);
+    float fm = strata_fieldAt(lo ? g - e : g);
     return (fp - fm) * halfInverse * (lo && hi ? 1.0 : 2.0);
 }
 
@@ -56,28 +59,24 @@ vec3 gradientAt(ivec3 g)
 
 float coarseAt(ivec3 g)
 {
-    return u_coarse[(g.z * u_coarsePoints.y + g.y) * u_coarsePoints.x + g.x];
+    return texelFetch(u_coarseTexels, (g.z * u_coarsePoints.y + g.y) * u_coarsePoints.x + g.x).x;
 }
 
-// The density function where `needed`, `otherwise` elsewhere. A loop of zero or one trips rather than an
-// if: llvmpipe runs both sides of a divergent if on every lane (masked) but skips a loop no lane enters,
-// and the density function is the costliest code here.
-float densityWhere(bool needed, vec3 p, float otherwise)
+// Whether p lies in the volume's box (core's insideGrid arithmetic).
+bool insideVolume(vec3 p)
 {
-    float v = otherwise;
-    for (int k = 0; k < (needed ? 1 : 0); k++) v = strata_density(p);
-    return v;
+    vec3 u = (p - u_gridOrigin) * u_inverseSpacing;
+    return all(greaterThanEqual(u, vec3(0.0))) && all(lessThanEqual(u, vec3(u_points - 1)));
 }
 
-// Trilinear sample of a sampled grid; outside it, the density function.
+// Trilinear sample of a sampled grid; beyond it, of its nearest boundary point (clamp to edge).
 float sampleGrid(vec3 p, vec3 inverseSpacing, ivec3 points, bool coarse)
 {
-    vec3 u = (p - u_gridOrigin) * inverseSpacing;
-    vec3 top = vec3(points - 1);
-    bool inside = all(greaterThanEqual(u, vec3(0.0))) && all(lessThanEqual(u, top));
-    ivec3 i = clamp(ivec3(u), ivec3(0), points - 2);
+    vec3 u = clamp((p - u_gridOrigin) * inverseSpacing, vec3(0.0), vec3(points - 1));
+    ivec3 i = min(ivec3(u), points - 2);
     vec3 t = u - vec3(i);
     ivec3 sx = ivec3(1, 0, 0), sy = ivec3(0, 1, 0), sz = ivec3(0, 0, 1);
+    // `coarse` is a constant at each call, so each line compiles to one fetch.
     float v000 = coarse ? coarseAt(i) : strata_fieldAt(i);
     float v100 = coarse ? coarseAt(i + sx) : strata_fieldAt(i + sx);
     float v010 = coarse ? coarseAt(i + sy) : strata_fieldAt(i + sy);
@@ -88,7 +87,7 @@ float sampleGrid(vec3 p, vec3 inverseSpacing, ivec3 points, bool coarse)
     float v111 = coarse ? coarseAt(i + sx + sy + sz) : strata_fieldAt(i + sx + sy + sz);
     float c00 = mix(v000, v100, t.x), c10 = mix(v010, v110, t.x);
     float c01 = mix(v001, v101, t.x), c11 = mix(v011, v111, t.x);
-    return densityWhere(!inside, p, mix(mix(c00, c10, t.y), mix(c01, c11, t.y), t.z));
+    return mix(mix(c00, c10, t.y), mix(c01, c11, t.y), t.z);
 }
 
 float occlusion(vec3 p, vec3 n)
@@ -99,16 +98,23 @@ float occlusion(vec3 p, vec3 n)
         // Rays into the rock are blocked by definition; count only the hemisphere above.
         if (dot(d, n) <= 0.0) continue;
         counted++;
-        bool blocked = false;
-        for (int i = 0; i < u_aoShortSamples && !blocked; i++) {
+        // A ray that leaves the volume escapes (the volume is convex: it never comes back).
+        bool blocked = false, escaped = false;
+        for (int i = 0; i < u_aoShortSamples && !blocked && !escaped; i++) {
             float t = u_aoStart + (u_aoShortReach - u_aoStart) * float(i + 1) / float(u_aoShortSamples);
-            blocked = sampleGrid(p + d * t, u_inverseSpacing, u_points, false) > 0.0;
+            vec3 s = p + d * t;
+            escaped = !insideVolume(s);
+            blocked = !escaped && sampleGrid(s, u_inverseSpacing, u_points, false) > 0.0;
         }
-        for (int i = 0; i < u_aoLongSamples && !blocked; i++) {
+        for (int i = 0; i < u_aoLongSamples && !blocked && !escaped; i++) {
             float t = u_aoShortReach + (u_aoLongReach - u_aoShortReach) * float(i + 1) / float(u_aoLongSamples);
             vec3 s = p + d * t;
-            float v = u_longRangeFunction ? 0.0 : sampleGrid(s, u_coarseInverseSpacing, u_coarsePoints, true);
-            blocked = densityWhere(u_longRangeFunction, s, v) > 0.0;
+            escaped = !insideVolume(s);
+#if STRATA_LONG_RANGE_FUNCTION
+            blocked = !escaped && strata_density(s) > 0.0;
+#else
+            blocked = !escaped && sampleGrid(s, u_coarseInverseSpacing, u_coarsePoints, true) > 0.0;
+#endif
         }
         if (!blocked) open++;
     }

@@ -46,6 +46,13 @@ void GpuFullRebuild(benchmark::State& state)
     Project p = defaultProject();
     render::GpuTerrainMesher gpu;
     if (!readyMesher(gpu, p, state)) return;
+    // The steady state of an artist trying seeds: the pools have grown to fit (a first build of each
+    // allocates fresh pages, ~10 us per 4 KiB on first touch on the 2-core VM).
+    for (int seed : {2, 3}) {
+        p.density.seed = seed;
+        gpu.request(p);
+        gpu.finish();
+    }
     for (auto _ : state) {
         p.density.seed = p.density.seed % 1000 + 1;
         gpu.request(p);

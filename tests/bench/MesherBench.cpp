@@ -122,7 +122,7 @@ void BM_AmbientOcclusionDefaultProject(benchmark::State& state)
     MarchingCubesMesher mesher;
     Mesh mesh = mesher.mesh(field);
     for (auto _ : state) {
-        computeAmbientOcclusion(field, density, p.ao, mesh, 0);
+        computeAmbientOcclusion(field, p.ao, mesh, 0);
         benchmark::DoNotOptimize(mesh.ao.data());
     }
     state.counters["vertices"] = double(mesh.vertexCount());

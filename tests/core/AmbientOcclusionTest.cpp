@@ -6,6 +6,9 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace strata {
 namespace {
 
@@ -39,13 +42,11 @@ TEST(AmbientOcclusion, OpenSurfacesAreLitAndEnclosedOnesDark)
     MarchingCubesMesher mesher;
     Mesh m = mesher.mesh(field);
     AoSettings ao{32, 6.0f, 1.0f, 1.0f};
-    computeAmbientOcclusion(field, sphere, ao, m);
+    computeAmbientOcclusion(field, ao, m);
     ASSERT_EQ(m.ao.size(), m.vertexCount());
     for (float a : m.ao) EXPECT_EQ(a, 1.0f) << "a convex body does not occlude itself";
 
     // A slab y < 0 with a pit: vertices at the bottom of the pit see less sky than the flat ground.
-    d.preset = DensityPreset::Terrain;
-    d.groundHeight = 0.0f;
     ScalarField pit = field;
     for (int k = 0; k < 48; ++k)
         for (int j = 0; j < 48; ++j)
@@ -55,9 +56,8 @@ TEST(AmbientOcclusion, OpenSurfacesAreLitAndEnclosedOnesDark)
                 const float hole = 0.15f - glm::length(glm::vec2(p.x, p.z)); // a shaft of radius 0.15
                 pit.values[pit.index(i, j, k)] = std::min(ground, -hole);
             }
-    const DensityKernel flat(d);
     Mesh pm = mesher.mesh(pit);
-    computeAmbientOcclusion(pit, flat, ao, pm);
+    computeAmbientOcclusion(pit, ao, pm);
     float flatAo = 0, pitAo = 1;
     for (size_t v = 0; v < pm.vertexCount(); ++v) {
         const glm::vec3 p = pm.positions[v];
@@ -71,9 +71,58 @@ TEST(AmbientOcclusion, OpenSurfacesAreLitAndEnclosedOnesDark)
     // Strength 0.5 halves the darkening.
     Mesh half = pm;
     ao.strength = 0.5f;
-    computeAmbientOcclusion(pit, flat, ao, half);
+    computeAmbientOcclusion(pit, ao, half);
     for (size_t v = 0; v < pm.vertexCount(); v += 97)
         EXPECT_NEAR(1.0f - half.ao[v], 0.5f * (1.0f - pm.ao[v]), 1e-5f);
+}
+
+// A ray that leaves the volume is open: the occlusion is the same as in a larger volume whose extra samples
+// are air, whatever the density function or the volume's outermost samples would say out there.
+TEST(AmbientOcclusion, RaysThatLeaveTheVolumeEscape)
+{
+    // Ground with a pillar and a ledge, all cut by the volume's sides; 32 cells a side (a multiple of the
+    // long-range stride, so both volumes' coarse copies share their samples).
+    const auto terrain = [](glm::vec3 p) {
+        const float pillar = 0.25f - glm::length(glm::vec2(p.x - 0.8f, p.z + 0.3f));
+        const float ledge = 0.15f - std::abs(p.y - 0.4f);
+        return std::max({-0.2f - p.y, pillar, std::min(ledge, 0.9f - p.x)});
+    };
+    const GridGeometry inner = GridGeometry::spanning(glm::ivec3(33), glm::vec3(-1), glm::vec3(1));
+    ScalarField field;
+    field.resize(inner);
+    for (int k = 0; k < 33; ++k)
+        for (int j = 0; j < 33; ++j)
+            for (int i = 0; i < 33; ++i)
+                field.values[field.index(i, j, k)] = terrain(inner.position(i, j, k));
+    constexpr int pad = 8;
+    GridGeometry outer = inner;
+    outer.points += 2 * pad;
+    outer.origin -= float(pad) * inner.spacing;
+    ScalarField padded;
+    padded.resize(outer);
+    for (int k = 0; k < outer.points.z; ++k)
+        for (int j = 0; j < outer.points.y; ++j)
+            for (int i = 0; i < outer.points.x; ++i) {
+                const glm::ivec3 q = glm::ivec3(i, j, k) - pad;
+                const bool inside = glm::all(glm::greaterThanEqual(q, glm::ivec3(0))) &&
+                                    glm::all(glm::lessThanEqual(q, glm::ivec3(32)));
+                padded.values[padded.index(i, j, k)] = inside ? field.at(q.x, q.y, q.z) : -1.0f;
+            }
+    MarchingCubesMesher mesher;
+    Mesh m = mesher.mesh(field);
+    Mesh inPadded = m;
+    const AoSettings ao{32, 6.0f, 1.5f, 1.0f};
+    computeAmbientOcclusion(field, ao, m);
+    computeAmbientOcclusion(padded, ao, inPadded);
+    ASSERT_GT(m.vertexCount(), 1000u);
+    int differ = 0, occluded = 0;
+    for (size_t v = 0; v < m.vertexCount(); ++v) {
+        // More than a ray's worth apart; a ray can flip where rounding puts a sample on the surface.
+        if (std::abs(m.ao[v] - inPadded.ao[v]) > 1.0f / 16.0f) ++differ;
+        if (m.ao[v] < 0.9f) ++occluded;
+    }
+    EXPECT_GT(occluded, int(m.vertexCount() / 10)) << "the pillar and the ledge shade the ground";
+    EXPECT_LE(differ, int(m.vertexCount() / 200));
 }
 
 } // namespace

@@ -94,9 +94,14 @@ TEST(Density, GridEvaluationMatchesPointEvaluation)
     for (int k = 0; k < 9; k += 4)
         for (int j = 0; j < 17; j += 5)
             for (int i = 0; i < 9; i += 3) EXPECT_EQ(grid.at(i, j, k), f(g.position(i, j, k)));
-    // Trilinear sampling reproduces the samples at grid points and falls back outside.
-    EXPECT_EQ(sampleField(grid, f, g.position(3, 5, 4)), grid.at(3, 5, 4));
-    EXPECT_EQ(sampleField(grid, f, {5.0f, 0.0f, 0.0f}), f({5.0f, 0.0f, 0.0f}));
+    // Trilinear sampling reproduces the samples at grid points; beyond the grid it reads the nearest
+    // boundary point (clamp to edge), never the density function.
+    EXPECT_EQ(sampleField(grid, g.position(3, 5, 4)), grid.at(3, 5, 4));
+    EXPECT_EQ(sampleField(grid, {5.0f, g.position(0, 5, 0).y, 1.5f}), grid.at(8, 5, 8));
+    EXPECT_EQ(sampleField(grid, {-9.0f, -20.0f, g.position(0, 0, 2).z}), grid.at(0, 0, 2));
+    const float between = 0.5f * (grid.at(8, 5, 8) + grid.at(8, 6, 8));
+    EXPECT_NEAR(sampleField(grid, {7.0f, 0.5f * (g.position(0, 5, 0).y + g.position(0, 6, 0).y), 9.0f}),
+                between, 1e-6f);
 }
 
 } // namespace

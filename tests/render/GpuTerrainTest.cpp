@@ -92,49 +92,70 @@ TEST_F(GpuTerrain, DensityAgreesWithTheCpuAtRandomPointsNoiseIncluded)
     }
 }
 
+// The GPU mesh of a project against the CPU path's: triangle counts, every GPU vertex on the CPU surface
+// with the same normal, and the mean occlusion difference within `aoTolerance`.
+void expectGpuMeshMatchesCpu(const char* name, const GpuTerrainMesher::Limits& limits, double aoTolerance)
+{
+    const Project p = bundled(name);
+    TerrainBuilder builder;
+    Mesh cpu;
+    builder.build(p, cpu);
+    GpuTerrainMesher gpu;
+    gpu.setLimits(limits);
+    ASSERT_TRUE(gpu.initialize()) << gpu.error();
+    EXPECT_EQ(gpu.longRangeFromFunction(), limits.longRange == GpuTerrainMesher::Limits::LongRange::Function);
+    EXPECT_EQ(gpu.request(p), p.grid.blocksX * p.grid.blocksY * p.grid.blocksZ);
+    gpu.finish();
+    const Mesh m = gpu.readBack();
+    ASSERT_GT(cpu.triangleCount(), 1000u) << name;
+    const double ratio = double(m.triangleCount()) / double(cpu.triangleCount());
+    EXPECT_NEAR(ratio, 1.0, 1e-3) << name << ": GPU " << m.triangleCount() << " vs CPU "
+                                  << cpu.triangleCount();
+    EXPECT_EQ(gpu.stats().triangles, m.triangleCount());
+
+    // Every GPU vertex lies on the CPU surface: it has a CPU vertex at (almost) the same place, with the
+    // same normal, and close occlusion.
+    const glm::vec3 h = builder.field().geometry.spacing;
+    const float voxel = std::min({h.x, h.y, h.z});
+    const PositionIndex index(cpu, voxel * 0.25f);
+    size_t matched = 0, far = 0;
+    double aoDiff = 0, worstNormal = 1;
+    for (size_t v = 0; v < m.vertexCount(); ++v) {
+        const auto c = index.find(m.positions[v]);
+        if (!c || glm::length(cpu.positions[*c] - m.positions[v]) > 1e-3f * voxel) {
+            ++far;
+            continue;
+        }
+        ++matched;
+        aoDiff += std::abs(cpu.ao[*c] - m.ao[v]);
+        worstNormal = std::min(worstNormal, double(glm::dot(cpu.normals[*c], m.normals[v])));
+    }
+    EXPECT_LT(double(far), 1e-3 * double(m.vertexCount()))
+        << name << ": " << far << " GPU vertices off the CPU surface";
+    EXPECT_GT(worstNormal, 0.99) << name;
+    const double meanAo = aoDiff / double(std::max<size_t>(matched, 1));
+    EXPECT_LT(meanAo, aoTolerance) << name << ": mean AO difference";
+    gpu.release();
+}
+
+// Long occlusion rays from the 4x-subsampled field, as the CPU takes them (llvmpipe's default): the same
+// samples and the same arithmetic, so the occlusion agrees to rounding (a ray can flip where a sample
+// lands on the surface).
 TEST_F(GpuTerrain, MeshesOfTheBundledProjectsAgreeWithTheCpuMesher)
 {
-    for (const char* name : {"cascades", "sphere", "torus", "terrain"}) {
-        const Project p = bundled(name);
-        TerrainBuilder builder;
-        Mesh cpu;
-        builder.build(p, cpu);
-        GpuTerrainMesher gpu;
-        ASSERT_TRUE(gpu.initialize()) << gpu.error();
-        EXPECT_EQ(gpu.request(p), p.grid.blocksX * p.grid.blocksY * p.grid.blocksZ);
-        gpu.finish();
-        const Mesh m = gpu.readBack();
-        ASSERT_GT(cpu.triangleCount(), 1000u) << name;
-        const double ratio = double(m.triangleCount()) / double(cpu.triangleCount());
-        EXPECT_NEAR(ratio, 1.0, 1e-3)
-            << name << ": GPU " << m.triangleCount() << " vs CPU " << cpu.triangleCount();
-        EXPECT_EQ(gpu.stats().triangles, m.triangleCount());
+    GpuTerrainMesher::Limits limits;
+    limits.longRange = GpuTerrainMesher::Limits::LongRange::CoarseField;
+    for (const char* name : {"cascades", "sphere", "torus", "terrain"})
+        expectGpuMeshMatchesCpu(name, limits, 1e-3);
+}
 
-        // Every GPU vertex lies on the CPU surface: it has a CPU vertex at (almost) the same place, with
-        // the same normal, and close occlusion (short rays read the same samples; long ones the function
-        // on the GPU and a 4x subsampled field on the CPU, DESIGN.md).
-        const glm::vec3 h = builder.field().geometry.spacing;
-        const float voxel = std::min({h.x, h.y, h.z});
-        const PositionIndex index(cpu, voxel * 0.25f);
-        size_t matched = 0, far = 0;
-        double aoDiff = 0, worstNormal = 1;
-        for (size_t v = 0; v < m.vertexCount(); ++v) {
-            const auto c = index.find(m.positions[v]);
-            if (!c || glm::length(cpu.positions[*c] - m.positions[v]) > 1e-3f * voxel) {
-                ++far;
-                continue;
-            }
-            ++matched;
-            aoDiff += std::abs(cpu.ao[*c] - m.ao[v]);
-            worstNormal = std::min(worstNormal, double(glm::dot(cpu.normals[*c], m.normals[v])));
-        }
-        EXPECT_LT(double(far), 1e-3 * double(m.vertexCount()))
-            << name << ": " << far << " GPU vertices off the CPU surface";
-        EXPECT_GT(worstNormal, 0.99) << name;
-        const double meanAo = aoDiff / double(std::max<size_t>(matched, 1));
-        EXPECT_LT(meanAo, 0.03) << name << ": mean AO difference";
-        gpu.release();
-    }
+// Long rays from the density function (hardware drivers' default, as Geiss takes them): the CPU's coarse
+// field is within its resolution of the function, so the occlusion agrees within a few hundredths.
+TEST_F(GpuTerrain, LongRaysFromTheDensityFunctionAgreeWithTheCpu)
+{
+    GpuTerrainMesher::Limits limits;
+    limits.longRange = GpuTerrainMesher::Limits::LongRange::Function;
+    for (const char* name : {"torus", "terrain"}) expectGpuMeshMatchesCpu(name, limits, 0.03);
 }
 
 TEST_F(GpuTerrain, OnlyTheBlocksWhoseInputsChangedAreRebuilt)
