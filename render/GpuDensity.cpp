@@ -51,11 +51,19 @@ void GpuDensity::release()
     seed_ = -1;
 }
 
+std::string densitySpecialisation(const DensitySettings& settings)
+{
+    const DensityUniforms u = makeDensityUniforms(settings);
+    return "#define STRATA_PRESET " + std::to_string(u.preset) + "\n#define STRATA_PILLAR_COUNT " +
+           std::to_string(u.pillarCount) + "\n#define STRATA_OCTAVE_COUNT " + std::to_string(u.octaveCount) +
+           "\n#define STRATA_WARP_OCTAVE_COUNT " + std::to_string(u.warpOctaveCount) + "\n";
+}
+
 std::vector<float> evaluateDensityOnGpu(const DensitySettings& settings, const std::vector<glm::vec3>& points,
                                         std::string& error)
 {
     ShaderProgram probe;
-    if (!probe.buildCompute("density_probe.comp")) {
+    if (!probe.buildCompute("density_probe.comp", densitySpecialisation(settings))) {
         error = probe.error();
         return {};
     }

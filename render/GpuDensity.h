@@ -32,6 +32,11 @@ private:
     int seed_ = -1;
 };
 
+// The #defines that specialise a program including density_gpu.glsl for these settings (the preset and
+// the pillar and octave counts as constants, shaders/density.glsl); the program must be rebuilt when they
+// change, and reads the other parameters from the uniform buffer.
+std::string densitySpecialisation(const DensitySettings& settings);
+
 // The density at each point, evaluated on the GPU with the context current (shaders/density_probe.comp);
 // empty with `error` set when the program cannot be built.
 std::vector<float> evaluateDensityOnGpu(const DensitySettings& settings, const std::vector<glm::vec3>& points,

@@ -108,9 +108,8 @@ bool GpuTerrainMesher::initialize()
     }
     softwareRenderer_ = isSoftwareRenderer(glRendererName());
     for (auto [program, name] :
-         {std::pair{&densityPass_, "mc_density.comp"}, std::pair{&coarsePass_, "mc_coarse.comp"},
-          std::pair{&edgePass_, "mc_edges.comp"}, std::pair{&dispatchPass_, "mc_dispatch.comp"},
-          std::pair{&trianglePass_, "mc_triangles.comp"}}) {
+         {std::pair{&coarsePass_, "mc_coarse.comp"}, std::pair{&edgePass_, "mc_edges.comp"},
+          std::pair{&dispatchPass_, "mc_dispatch.comp"}, std::pair{&trianglePass_, "mc_triangles.comp"}}) {
         if (!program->buildCompute(name)) {
             error_ = program->error();
             return false;
@@ -171,9 +170,9 @@ const ShaderProgram& GpuTerrainMesher::vertexPass()
 {
     const bool function = longRangeFromFunction();
     ShaderProgram& p = vertexPasses_[function ? 1 : 0];
-    if (!p.valid() && !p.buildCompute("mc_vertices.comp", std::string("#define STRATA_LONG_RANGE_FUNCTION ") +
-                                                              (function ? "1" : "0") + "\n"))
-        error_ = p.error();
+    const std::string defines = function ? "#define STRATA_LONG_RANGE_FUNCTION 1\n" + densitySpecialisation_
+                                         : "#define STRATA_LONG_RANGE_FUNCTION 0\n";
+    if (!p.valid() && !p.buildCompute("mc_vertices.comp", defines)) error_ = p.error();
     return p;
 }
 
@@ -216,6 +215,18 @@ bool GpuTerrainMesher::configure(const Project& project)
         fieldBytes_ = fieldBytes;
     }
     density_.update(project.density);
+    // Programs that evaluate the density are built for the project's preset and loop counts.
+    if (const std::string s = densitySpecialisation(project.density);
+        s != densitySpecialisation_ || !densityPass_.valid()) {
+        densitySpecialisation_ = s;
+        vertexPasses_[1].release();
+        if (!densityPass_.buildCompute("mc_density.comp", s) ||
+            (longRangeFromFunction() && !vertexPass().valid())) {
+            error_ = densityPass_.valid() ? vertexPasses_[1].error() : densityPass_.error();
+            densitySpecialisation_.clear();
+            return false;
+        }
+    }
 
     constexpr int stride = AoRayPlan::kLongRangeStride;
     coarseGeometry_ = geometry_;
@@ -700,6 +711,7 @@ void GpuTerrainMesher::release()
     edgePass_.release();
     dispatchPass_.release();
     for (ShaderProgram& p : vertexPasses_) p.release();
+    densitySpecialisation_.clear();
     trianglePass_.release();
     density_.release();
     for (GLuint* b : {&tables_, &aoDirections_, &jobs_, &counters_, &edgeVertex_, &commands_, &field_,

@@ -131,6 +131,7 @@ private:
 
     ShaderProgram densityPass_, coarsePass_, edgePass_, dispatchPass_, trianglePass_;
     ShaderProgram vertexPasses_[2]; // long occlusion rays from the coarse field, from the density function
+    std::string densitySpecialisation_; // what densityPass_ and vertexPasses_[1] were built for
     GLuint tables_ = 0, aoDirections_ = 0, jobs_ = 0, counters_ = 0, edgeVertex_ = 0, commands_ = 0;
     GLuint field_ = 0, coarse_ = 0, vertexList_ = 0, vao_ = 0;
     GLuint fieldTexture_ = 0, coarseTexture_ = 0; // R32F buffer textures over field_ and coarse_

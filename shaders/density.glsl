@@ -10,10 +10,27 @@
 // the GPU") as adapted in the seed report, section 2.4: pillars, a water channel, a strong negative outer
 // edge, a helix that turns the field with height, and shelves.
 
+// The preset and the loop counts, from the parameters unless the includer defines them as constants:
+// GPU programs are built per project with them defined (render/GpuDensity's specialisation), so the
+// compiler unrolls the loops, reads their parameters at constant offsets and drops the other presets'
+// code, which llvmpipe would otherwise run on every sample, masked.
+#ifndef STRATA_PRESET
+#define STRATA_PRESET u_density.preset
+#endif
+#ifndef STRATA_PILLAR_COUNT
+#define STRATA_PILLAR_COUNT u_density.pillarCount
+#endif
+#ifndef STRATA_OCTAVE_COUNT
+#define STRATA_OCTAVE_COUNT u_density.octaveCount
+#endif
+#ifndef STRATA_WARP_OCTAVE_COUNT
+#define STRATA_WARP_OCTAVE_COUNT u_density.warpOctaveCount
+#endif
+
 vec3 strata_warp(vec3 p)
 {
     vec3 q = p;
-    for (int i = 0; i < u_density.warpOctaveCount; i++) {
+    for (int i = 0; i < STRATA_WARP_OCTAVE_COUNT; i++) {
         vec4 o = u_density.octaves[i];
         q += o.y * vec3(strata_noise(int(o.z), p * o.x));
     }
@@ -23,7 +40,7 @@ vec3 strata_warp(vec3 p)
 float strata_detail(vec3 q)
 {
     float f = 0.0f;
-    for (int i = u_density.warpOctaveCount; i < u_density.octaveCount; i++) {
+    for (int i = STRATA_WARP_OCTAVE_COUNT; i < STRATA_OCTAVE_COUNT; i++) {
         vec4 o = u_density.octaves[i];
         f += o.y * strata_noise(int(o.z), q * o.x).x;
     }
@@ -49,7 +66,7 @@ float strata_cascades(vec3 q)
     float v = q.y;
     float e = u_density.epsilon;
     float f = 0.0f;
-    for (int k = 0; k < u_density.pillarCount; k++) {
+    for (int k = 0; k < STRATA_PILLAR_COUNT; k++) {
         vec4 pillar = u_density.pillars[k];
         f += pillar.z * (1.0f / (length(h - vec2(pillar.x, pillar.y)) + e) - 1.0f);
     }
@@ -73,11 +90,11 @@ float strata_density(vec3 p)
 {
     vec3 q = strata_warp(p);
     float f;
-    if (u_density.preset == STRATA_PRESET_SPHERE) {
+    if (STRATA_PRESET == STRATA_PRESET_SPHERE) {
         f = strata_sphere(q);
-    } else if (u_density.preset == STRATA_PRESET_TORUS) {
+    } else if (STRATA_PRESET == STRATA_PRESET_TORUS) {
         f = strata_torus(q);
-    } else if (u_density.preset == STRATA_PRESET_CASCADES) {
+    } else if (STRATA_PRESET == STRATA_PRESET_CASCADES) {
         f = strata_cascades(q);
     } else {
         f = strata_terrain(q);

@@ -197,6 +197,38 @@ TEST_F(GpuTerrain, OnlyTheBlocksWhoseInputsChangedAreRebuilt)
 
 // A density edit superseded before its samples were evaluated must not leave them counted as evaluated: an
 // occlusion edit on top of it still needs the new density.
+// The density programs are built for the project's preset and pillar and octave counts: edits that change
+// them rebuild the programs, and the mesh still matches the CPU's (the density function read from the
+// same parameters the other way).
+TEST_F(GpuTerrain, EditsOfThePresetOrTheCountsRebuildTheDensityProgram)
+{
+    Project p = bundled("cascades");
+    p.grid.blocksX = p.grid.blocksZ = 2;
+    p.grid.blocksY = 4;
+    p.grid.voxelsPerBlock = 24;
+    GpuTerrainMesher gpu;
+    ASSERT_TRUE(gpu.initialize()) << gpu.error();
+    const auto expectCpuTriangles = [&](const char* what) {
+        ASSERT_GT(gpu.request(p), 0) << what;
+        gpu.finish();
+        Mesh cpu;
+        TerrainBuilder().build(p, cpu);
+        EXPECT_GT(cpu.triangleCount(), 100u) << what;
+        EXPECT_EQ(gpu.stats().triangles, cpu.triangleCount()) << what;
+    };
+    expectCpuTriangles("cascades");
+    p.density.pillars.push_back({0.6f, -0.4f, 1.5f, {}});
+    expectCpuTriangles("a pillar more");
+    p.density.octaves[3].target = NoiseTarget::Warp;
+    expectCpuTriangles("a density octave made a warp octave");
+    p.density.octaves.erase(p.density.octaves.begin());
+    expectCpuTriangles("an octave fewer");
+    p.density.preset = DensityPreset::Torus;
+    p.density.centre = {0.0f, 0.0f, 0.0f};
+    expectCpuTriangles("torus");
+    gpu.release();
+}
+
 TEST_F(GpuTerrain, ADensityEditSupersededBeforeSamplingIsStillSampled)
 {
     Project p = bundled("sphere");
