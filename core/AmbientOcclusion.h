@@ -33,6 +33,8 @@ struct AoRayPlan {
     // cache where full-resolution samples a world unit away are cache misses; detail under 4 voxels
     // matters little to occlusion from that far.
     static constexpr int kLongRangeStride = 4;
+    // The most rays a vertex casts (ao.rays' upper bound; the GPU keeps the directions in a uniform block).
+    static constexpr int kMaxRays = 256;
     float start = 0;
     float shortReach = 0;
     float longReach = 0;

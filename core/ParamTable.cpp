@@ -1,5 +1,6 @@
 #include "ParamTable.h"
 
+#include "AmbientOcclusion.h"
 #include "DensityUniforms.h"
 
 #include <algorithm>
@@ -132,7 +133,7 @@ std::span<const ProjectParam> projectParams()
                     "shading normals: the density gradient, or each triangle's face normal"),
 
         // --- ambient occlusion (Geiss: rays through the density)
-        STRATA_INT(P, "ao.rays", ao.rays, 32, 1, 256, 4, 64, kAll, "rays per vertex"),
+        STRATA_INT(P, "ao.rays", ao.rays, 32, 1, AoRayPlan::kMaxRays, 4, 64, kAll, "rays per vertex"),
         STRATA_FLOAT(P, "ao.shortRange", ao.shortRange, 6, 0, 64, 0, 16, 0.5, kAll,
                      "reach of the short-range samples (voxels)"),
         STRATA_FLOAT(P, "ao.longRange", ao.longRange, 1, 0, 100, 0, 4, 0.05, kAll,

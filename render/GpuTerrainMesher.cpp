@@ -15,16 +15,14 @@ namespace strata::render {
 namespace {
 
 constexpr int kGroupSize = 256; // local_size_x of the passes over points and cells
-// Storage buffer bindings of the passes (0 is the noise, GpuDensity), the tables' uniform binding.
-// The vertex pass reads the occlusion directions and the coarse field at the edge table's and the
-// indices' bindings (GL 4.3 promises 8).
+// Storage buffer bindings of the passes (GL 4.3 promises 8), and uniform buffer bindings (0 is the
+// density's, GpuDensity): the tables, and the vertex pass's occlusion directions.
 constexpr GLuint kJobsBinding = 1, kCountersBinding = 2, kFieldBinding = 3, kVertexListBinding = 4,
-                 kVerticesBinding = 5, kEdgeVertexBinding = 6, kAoBinding = 6, kIndicesBinding = 7,
-                 kCoarseBinding = 7;
+                 kVerticesBinding = 5, kEdgeVertexBinding = 6, kIndicesBinding = 7, kCoarseBinding = 7;
 // mc_common.glsl's VertexList block: a count, the dispatch's group counts (a uvec3, at 16), the list (at 32).
 constexpr GLintptr kVertexDispatchOffset = 16;
 constexpr size_t kVertexListHeader = 32, kVertexListItem = 16;
-constexpr GLuint kTablesBinding = 1;
+constexpr GLuint kTablesBinding = 1, kAoDirectionsBinding = 2;
 // Texture units of the buffer textures the passes read the field and its coarse copy through.
 constexpr GLuint kFieldUnit = 14, kCoarseUnit = 13;
 constexpr size_t kCounterStride = 4; // uints per block in the counters buffer
@@ -170,8 +168,9 @@ const ShaderProgram& GpuTerrainMesher::vertexPass()
 {
     const bool function = longRangeFromFunction();
     ShaderProgram& p = vertexPasses_[function ? 1 : 0];
-    const std::string defines = function ? "#define STRATA_LONG_RANGE_FUNCTION 1\n" + densitySpecialisation_
-                                         : "#define STRATA_LONG_RANGE_FUNCTION 0\n";
+    const std::string defines = "#define STRATA_MAX_AO_RAYS " + std::to_string(AoRayPlan::kMaxRays) +
+                                "\n#define STRATA_LONG_RANGE_FUNCTION " +
+                                (function ? "1\n" + densitySpecialisation_ : std::string("0\n"));
     if (!p.valid() && !p.buildCompute("mc_vertices.comp", defines)) error_ = p.error();
     return p;
 }
@@ -238,11 +237,12 @@ bool GpuTerrainMesher::configure(const Project& project)
         coarseBytes_ = coarseBytes;
     }
 
-    std::vector<glm::vec4> dirs;
-    for (const glm::vec3& d : aoDirections(std::max(ao_.rays, 1))) dirs.emplace_back(d, 0.0f);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, aoDirections_);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(dirs.size() * sizeof(glm::vec4)), dirs.data(),
-                 GL_STATIC_DRAW);
+    std::vector<glm::vec4> dirs(size_t(AoRayPlan::kMaxRays), glm::vec4(0.0f)); // the block's full size
+    const std::vector<glm::vec3> rays = aoDirections(std::clamp(ao_.rays, 1, AoRayPlan::kMaxRays));
+    for (size_t r = 0; r < rays.size(); ++r) dirs[r] = glm::vec4(rays[r], 0.0f);
+    glBindBuffer(GL_UNIFORM_BUFFER, aoDirections_);
+    glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(dirs.size() * sizeof(glm::vec4)), dirs.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
     const size_t edgeBytes = size_t(batch_) * perBlock;
     if (edgeBytes != edgeVertexBytes_) {
         glBindBuffer(GL_SHADER_STORAGE_BUFFER, edgeVertex_);
@@ -524,8 +524,7 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     glUniform3iv(vp.uniform("u_coarsePoints"), 1, &coarseGeometry_.points.x);
     const glm::vec3 coarseInverse = 1.0f / coarseGeometry_.spacing;
     glUniform3fv(vp.uniform("u_coarseInverseSpacing"), 1, &coarseInverse.x);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kAoBinding, aoDirections_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kCoarseBinding, coarse_);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kAoDirectionsBinding, aoDirections_);
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, vertexList_);
     glDispatchComputeIndirect(kVertexDispatchOffset);
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);

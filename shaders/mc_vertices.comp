@@ -6,7 +6,8 @@
 // a 4x-subsampled copy of the field (llvmpipe, and the CPU); a ray that leaves the volume escapes.
 // Each step is the CPU's arithmetic (core/MarchingCubesMesher.cpp, core/AmbientOcclusion.cpp).
 //
-// STRATA_LONG_RANGE_FUNCTION (0 or 1, defined by render/GpuTerrainMesher) picks the long-range source at
+// STRATA_MAX_AO_RAYS (core's AoRayPlan::kMaxRays) and STRATA_LONG_RANGE_FUNCTION (0 or 1) are defined by
+// render/GpuTerrainMesher. The latter picks the long-range source at
 // compile time: llvmpipe runs both sides of every if, even one on a uniform, so a density function behind
 // a uniform switch would cost its full price on every sample there.
 layout(local_size_x = 64) in;
@@ -18,9 +19,11 @@ layout(std430, binding = 5) writeonly buffer Vertices
 {
     vec4 u_vertices[]; // two per vertex: (position, ao), (normal, 0)
 };
-layout(std430, binding = 6) readonly buffer AoDirections
+// The occlusion directions (core's aoDirections), as a uniform block: its loads at varying offsets are
+// plain gathers on llvmpipe, where a storage buffer load is a bounds-checked loop over the lanes.
+layout(std140, binding = 2) uniform AoDirections
 {
-    vec4 u_aoDirections[];
+    vec4 u_aoDirections[STRATA_MAX_AO_RAYS];
 };
 
 // Long rays without the density function: every 4th sample of the field (mc_coarse.comp's buffer, as an
@@ -92,12 +95,31 @@ float sampleGrid(vec3 p, vec3 inverseSpacing, ivec3 points, bool coarse)
 
 float occlusion(vec3 p, vec3 n)
 {
-    int open = 0, counted = 0;
-    for (int r = 0; r < u_aoRays; r++) {
-        vec3 d = u_aoDirections[r].xyz;
-        // Rays into the rock are blocked by definition; count only the hemisphere above.
-        if (dot(d, n) <= 0.0) continue;
-        counted++;
+    // Rays into the rock are blocked by definition; count only the hemisphere above. Each invocation
+    // marches its own hemisphere's rays, in the CPU's order, found through a bit mask: lanes of a work
+    // group march together however their normals differ, where a loop over every ray that skipped the
+    // others would march about twice the rays (a loop runs until its last lane is done).
+    uint hemisphere[STRATA_MAX_AO_RAYS / 32];
+    int counted = 0;
+    for (int w = 0; w < (u_aoRays + 31) / 32; w++) {
+        uint bits = 0u;
+        for (int b = 0; b < 32; b++) {
+            int r = w * 32 + b;
+            bool up = r < u_aoRays && dot(u_aoDirections[r].xyz, n) > 0.0;
+            bits |= (up ? 1u : 0u) << uint(b);
+        }
+        hemisphere[w] = bits;
+        counted += bitCount(bits);
+    }
+    int open = 0, word = 0;
+    uint bits = hemisphere[0];
+    for (int k = 0; k < counted; k++) {
+        while (bits == 0u) {
+            word++;
+            bits = hemisphere[word];
+        }
+        vec3 d = u_aoDirections[word * 32 + findLSB(bits)].xyz;
+        bits &= bits - 1u;
         // A ray that leaves the volume escapes (the volume is convex: it never comes back).
         bool blocked = false, escaped = false;
         for (int i = 0; i < u_aoShortSamples && !blocked && !escaped; i++) {

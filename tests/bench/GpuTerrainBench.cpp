@@ -63,6 +63,27 @@ void GpuFullRebuild(benchmark::State& state)
 }
 BENCHMARK(GpuFullRebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The denominator of "a GPU full rebuild no slower than the CPU mesher on all cores", in the same binary
+// so that both see the same machine (run with --benchmark_enable_random_interleaving=true): the studio's
+// CPU path on the same project and seeds, density, marching cubes and occlusion on every core.
+void CpuFullRebuild(benchmark::State& state)
+{
+    Project p = defaultProject();
+    TerrainBuilder builder;
+    Mesh mesh;
+    for (int seed : {2, 3}) {
+        p.density.seed = seed;
+        builder.build(p, mesh);
+    }
+    for (auto _ : state) {
+        p.density.seed = p.density.seed % 1000 + 1;
+        builder.build(p, mesh);
+        benchmark::DoNotOptimize(mesh.ao.data());
+    }
+    state.counters["triangles"] = double(mesh.triangleCount());
+}
+BENCHMARK(CpuFullRebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // One block of the default volume (its samples kept): what a local edit costs.
 void GpuOneBlockRebuild(benchmark::State& state)
 {
