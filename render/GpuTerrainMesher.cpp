@@ -17,11 +17,13 @@ namespace {
 constexpr int kGroupSize = 256; // local_size_x of the passes over points and cells
 // Storage buffer bindings of the passes (GL 4.3 promises 8), and uniform buffer bindings (0 is the
 // density's, GpuDensity): the tables, and the vertex pass's occlusion directions.
-constexpr GLuint kJobsBinding = 1, kCountersBinding = 2, kFieldBinding = 3, kVertexListBinding = 4,
-                 kVerticesBinding = 5, kEdgeVertexBinding = 6, kIndicesBinding = 7, kCoarseBinding = 7;
-// mc_common.glsl's VertexList block: a count, the dispatch's group counts (a uvec3, at 16), the list (at 32).
-constexpr GLintptr kVertexDispatchOffset = 16;
-constexpr size_t kVertexListHeader = 32, kVertexListItem = 16;
+constexpr GLuint kCellListBinding = 0, kJobsBinding = 1, kCountersBinding = 2, kFieldBinding = 3,
+                 kVertexListBinding = 4, kVerticesBinding = 5, kEdgeVertexBinding = 6, kIndicesBinding = 7,
+                 kCoarseBinding = 7;
+// mc_common.glsl's VertexList and CellList blocks: a count, the dispatch's group counts (a uvec3, at 16),
+// the items (uvec4s, at 32).
+constexpr GLintptr kListDispatchOffset = 16;
+constexpr size_t kListHeader = 32, kListItem = 16;
 constexpr GLuint kTablesBinding = 1, kAoDirectionsBinding = 2;
 // Texture units of the buffer textures the passes read the field and its coarse copy through.
 constexpr GLuint kFieldUnit = 14, kCoarseUnit = 13;
@@ -143,6 +145,7 @@ bool GpuTerrainMesher::initialize()
     glGenTextures(1, &fieldTexture_);
     glGenTextures(1, &coarseTexture_);
     vertexList_ = makeBuffer();
+    cellList_ = makeBuffer();
     aoDirections_ = makeBuffer();
     jobs_ = makeBuffer();
     counters_ = makeBuffer();
@@ -482,28 +485,39 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
         build_.coarseStale = false;
     }
-    // The list holds at most the vertices the batch's ranges can take.
-    size_t listCapacity = 0;
-    for (int b : blocks) listCapacity += build_.ranges[size_t(b)].vertexCapacity;
-    const size_t listBytes = kVertexListHeader + std::max<size_t>(listCapacity, 1) * kVertexListItem;
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, vertexList_);
-    if (listBytes > vertexListBytes_) {
-        glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(listBytes), nullptr, GL_DYNAMIC_COPY);
-        vertexListBytes_ = listBytes;
+    // The lists hold at most the vertices the batch's ranges can take, and as many cells as their
+    // indices can (a listed cell has at least one triangle).
+    size_t vertexCapacity = 0, cellCapacity = 0;
+    for (int b : blocks) {
+        vertexCapacity += build_.ranges[size_t(b)].vertexCapacity;
+        cellCapacity += build_.ranges[size_t(b)].indexCapacity / 3;
     }
-    const uint32_t header[kVertexListHeader / 4] = {};
-    glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(header), header);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kVertexListBinding, vertexList_);
+    auto prepareList = [](GLuint buffer, size_t& bytesHeld, size_t items, GLuint binding) {
+        const size_t bytes = kListHeader + std::max<size_t>(items, 1) * kListItem;
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, buffer);
+        if (bytes > bytesHeld) {
+            glBufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(bytes), nullptr, GL_DYNAMIC_COPY);
+            bytesHeld = bytes;
+        }
+        const uint32_t header[kListHeader / 4] = {};
+        glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(header), header);
+        glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, buffer);
+    };
+    prepareList(vertexList_, vertexListBytes_, vertexCapacity, kVertexListBinding);
+    prepareList(cellList_, cellListBytes_, cellCapacity, kCellListBinding);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kEdgeVertexBinding, edgeVertex_);
-
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kIndicesBinding, back_.indices);
+
     run(edgePass_, cells_ + 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    run(trianglePass_, cells_);
     glUseProgram(dispatchPass_.id());
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+
+    use(trianglePass_);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, cellList_);
+    glDispatchComputeIndirect(kListDispatchOffset);
 
     const glm::vec3 h = geometry_.spacing;
     const AoRayPlan plan = aoRayPlan(ao_, std::min({h.x, h.y, h.z}));
@@ -526,7 +540,7 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     glUniform3fv(vp.uniform("u_coarseInverseSpacing"), 1, &coarseInverse.x);
     glBindBufferBase(GL_UNIFORM_BUFFER, kAoDirectionsBinding, aoDirections_);
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, vertexList_);
-    glDispatchComputeIndirect(kVertexDispatchOffset);
+    glDispatchComputeIndirect(kListDispatchOffset);
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT |
                     GL_ELEMENT_ARRAY_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
@@ -714,7 +728,7 @@ void GpuTerrainMesher::release()
     trianglePass_.release();
     density_.release();
     for (GLuint* b : {&tables_, &aoDirections_, &jobs_, &counters_, &edgeVertex_, &commands_, &field_,
-                      &coarse_, &vertexList_})
+                      &coarse_, &vertexList_, &cellList_})
         deleteBuffer(*b);
     for (GLuint* t : {&fieldTexture_, &coarseTexture_}) {
         if (*t) glDeleteTextures(1, t);
@@ -722,7 +736,7 @@ void GpuTerrainMesher::release()
     }
     if (vao_) glDeleteVertexArrays(1, &vao_);
     vao_ = 0;
-    edgeVertexBytes_ = countersBytes_ = fieldBytes_ = vertexListBytes_ = coarseBytes_ = 0;
+    edgeVertexBytes_ = countersBytes_ = fieldBytes_ = vertexListBytes_ = cellListBytes_ = coarseBytes_ = 0;
     fieldKeys_.clear();
     releasePool(front_);
     releasePool(back_);

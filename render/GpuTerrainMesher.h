@@ -133,10 +133,11 @@ private:
     ShaderProgram vertexPasses_[2]; // long occlusion rays from the coarse field, from the density function
     std::string densitySpecialisation_; // what densityPass_ and vertexPasses_[1] were built for
     GLuint tables_ = 0, aoDirections_ = 0, jobs_ = 0, counters_ = 0, edgeVertex_ = 0, commands_ = 0;
-    GLuint field_ = 0, coarse_ = 0, vertexList_ = 0, vao_ = 0;
+    GLuint field_ = 0, coarse_ = 0, vertexList_ = 0, cellList_ = 0, vao_ = 0;
     GLuint fieldTexture_ = 0, coarseTexture_ = 0; // R32F buffer textures over field_ and coarse_
     bool softwareRenderer_ = false;
-    size_t edgeVertexBytes_ = 0, countersBytes_ = 0, fieldBytes_ = 0, vertexListBytes_ = 0, coarseBytes_ = 0;
+    size_t edgeVertexBytes_ = 0, countersBytes_ = 0, fieldBytes_ = 0, vertexListBytes_ = 0,
+           cellListBytes_ = 0, coarseBytes_ = 0;
     GridGeometry coarseGeometry_;
     std::vector<uint64_t> fieldKeys_; // what each block's samples in field_ were evaluated for (set
                                       // when the density pass is dispatched)

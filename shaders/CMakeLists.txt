@@ -31,6 +31,7 @@ qt_add_resources(strata_shaders "shaders"
     mc_density.comp
     mc_dispatch.comp
     mc_edges.comp
+    mc_tables.glsl
     mc_triangles.comp
     mc_vertices.comp
 )

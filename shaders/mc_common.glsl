@@ -27,6 +27,15 @@ layout(std430, binding = 4) buffer VertexList
     uvec4 u_vertexList[];
 };
 
+// The batch's cells with triangles (pass 2 lists them, pass 4 makes their triangles): job, cell in the
+// block, case, first index in the block's range.
+layout(std430, binding = 0) buffer CellList
+{
+    uint u_cellListCount;
+    uvec3 u_cellDispatch; // work groups of the triangle pass
+    uvec4 u_cellList[];
+};
+
 // The grid's samples, x fastest (core's ScalarField layout): written by the density pass as a storage
 // buffer, read by the others through an R32F buffer texture over the same buffer (texture unit 14), which
 // llvmpipe fetches ~2x faster than a storage buffer load (a bounds-checked loop over the lanes there).

@@ -1,5 +1,5 @@
 #version 430 core
-// Between passes 2 and 3: the work-group count of the vertex pass, for glDispatchComputeIndirect.
+// After pass 2: the work-group counts of the vertex and triangle passes, for glDispatchComputeIndirect.
 layout(local_size_x = 1) in;
 
 #include "mc_common.glsl"
@@ -7,4 +7,5 @@ layout(local_size_x = 1) in;
 void main()
 {
     u_vertexDispatch = uvec3((u_vertexListCount + 63u) / 64u, 1u, 1u);
+    u_cellDispatch = uvec3((u_cellListCount + 63u) / 64u, 1u, 1u);
 }

@@ -1,17 +1,11 @@
 #version 430 core
-// Pass 3 of GPU marching cubes: each cell's case from its eight corners, then its triangles as indices of
-// the vertices pass 2 put on the cell's edges, appended to the block's index range.
-layout(local_size_x = 256) in;
+// Pass 4 of GPU marching cubes, over the cells pass 2 listed: each cell's triangles from core's tables, as
+// indices of the vertices pass 2 numbered on the cell's edges, into the range pass 2 reserved.
+layout(local_size_x = 64) in;
 
 #include "mc_common.glsl"
+#include "mc_tables.glsl"
 
-// core/MarchingCubesTables.h, packed by render/GpuTerrainMesher (one table set for the CPU and the GPU).
-layout(std140, binding = 1) uniform MarchingCubesTables
-{
-    uvec4 u_case[256];       // xy: up to 16 edge numbers, 4 bits each (15: none); z: triangle count
-    ivec4 u_cornerOffset[8];
-    ivec4 u_cellEdge[12];    // xyz: offset of the edge's lower end point, w: axis
-};
 layout(std430, binding = 6) readonly buffer EdgeVertex
 {
     uint u_edgeVertex[];
@@ -23,25 +17,21 @@ layout(std430, binding = 7) writeonly buffer Indices
 
 void main()
 {
-    ivec3 c;
-    int job;
-    if (!strata_jobInvocation(u_cells, c, job)) return;
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= u_cellListCount) return;
+    uvec4 item = u_cellList[i]; // job, cell in the block, case, first index in the block's range
+    int job = int(item.x);
     MarchJob j = u_jobs[job];
-    ivec3 g = j.firstPoint.xyz + c;
-    uint cubeCase = 0u;
-    for (int k = 0; k < 8; k++)
-        if (strata_fieldAt(g + u_cornerOffset[k].xyz) > 0.0) cubeCase |= 1u << uint(k);
-    uvec4 entry = u_case[cubeCase];
+    int cell = int(item.y);
+    ivec3 c = ivec3(cell % u_cells, (cell / u_cells) % u_cells, cell / (u_cells * u_cells));
+    uvec4 entry = u_case[item.z];
     uint n = entry.z * 3u;
-    if (n == 0u) return;
-    uint base = atomicAdd(u_counters[j.firstPoint.w * 4 + 1], n);
-    if (base + n > j.pool.w) return; // counted; the host grows the range
     int points = u_cells + 1;
     for (uint k = 0u; k < n; k++) {
         uint word = k < 8u ? entry.x : entry.y;
         ivec4 e = u_cellEdge[(word >> ((k & 7u) * 4u)) & 15u];
         ivec3 q = c + e.xyz;
         uint edge = uint(((job * points + q.z) * points + q.y) * points + q.x) * 3u + uint(e.w);
-        u_indices[j.pool.z + base + k] = u_edgeVertex[edge];
+        u_indices[j.pool.z + item.w + k] = u_edgeVertex[edge];
     }
 }
