@@ -23,7 +23,8 @@ MesherChoice chooseMesher(std::string requested, const std::string& glRenderer)
     if (requested == "cpu") return {MesherKind::Cpu, "CPU mesher (as requested)"};
     if (requested == "gpu") return {MesherKind::Gpu, "GPU mesher (as requested)"};
     if (isSoftwareRenderer(glRenderer))
-        return {MesherKind::Cpu, "CPU mesher: faster than compute on " + glRenderer + note};
+        return {MesherKind::Cpu, "CPU mesher: compute on " + glRenderer +
+                                     " runs on the calling thread; the CPU mesher works beside the GUI" + note};
     return {MesherKind::Gpu, "GPU mesher" + note};
 }
 

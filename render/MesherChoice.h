@@ -1,7 +1,10 @@
 #pragma once
 // Which mesher makes the terrain: the GPU's compute marching cubes or the CPU's. "auto" takes the GPU on
-// hardware drivers and the CPU on software ones (llvmpipe), where the CPU mesher is several times faster
-// (docs/benchmarks.md); an explicit choice is honoured. Decided before the GPU mesher is built (its
+// hardware drivers and the CPU on software ones (llvmpipe): there a dispatch runs to its end on the calling
+// thread, so the GPU mesher, although a little faster in all (docs/benchmarks.md), would stall the studio's
+// GUI for each slice, where the CPU mesher works on worker threads and shows the mesh before its occlusion;
+// `strata render` chooses alike, so the command line draws what the studio draws. An explicit choice is
+// honoured. Decided before the GPU mesher is built (its
 // programs cost start-up time); when it then fails to start, gpuUnavailable() gives the CPU fallback.
 // The reason is for the status bar and the command line.
 
