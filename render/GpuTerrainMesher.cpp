@@ -110,7 +110,7 @@ bool GpuTerrainMesher::initialize()
     for (auto [program, name] :
          {std::pair{&coarsePass_, "mc_coarse.comp"}, std::pair{&edgePass_, "mc_edges.comp"},
           std::pair{&dispatchPass_, "mc_dispatch.comp"}, std::pair{&trianglePass_, "mc_triangles.comp"}}) {
-        if (!program->buildCompute(name)) {
+        if (!program->buildCompute(name, passDefines())) {
             error_ = program->error();
             return false;
         }
@@ -167,6 +167,17 @@ bool GpuTerrainMesher::longRangeFromFunction() const
     return limits_.longRange == L::Function || (limits_.longRange == L::Auto && !softwareRenderer_);
 }
 
+bool GpuTerrainMesher::fieldFromTexels() const
+{
+    using F = Limits::FieldReads;
+    return limits_.fieldReads == F::BufferTexture || (limits_.fieldReads == F::Auto && softwareRenderer_);
+}
+
+std::string GpuTerrainMesher::passDefines() const
+{
+    return fieldFromTexels() ? "#define STRATA_FIELD_TEXELS 1\n" : "#define STRATA_FIELD_TEXELS 0\n";
+}
+
 const ShaderProgram& GpuTerrainMesher::vertexPass()
 {
     const bool function = longRangeFromFunction();
@@ -174,7 +185,7 @@ const ShaderProgram& GpuTerrainMesher::vertexPass()
     const std::string defines = "#define STRATA_MAX_AO_RAYS " + std::to_string(AoRayPlan::kMaxRays) +
                                 "\n#define STRATA_LONG_RANGE_FUNCTION " +
                                 (function ? "1\n" + densitySpecialisation_ : std::string("0\n"));
-    if (!p.valid() && !p.buildCompute("mc_vertices.comp", defines)) error_ = p.error();
+    if (!p.valid() && !p.buildCompute("mc_vertices.comp", passDefines() + defines)) error_ = p.error();
     return p;
 }
 
@@ -206,7 +217,7 @@ bool GpuTerrainMesher::configure(const Project& project)
                  std::to_string(maxBlock >> 20) + " MiB)";
         return false;
     }
-    if (geometry_.pointCount() > size_t(maxTexels)) {
+    if (fieldFromTexels() && geometry_.pointCount() > size_t(maxTexels)) {
         error_ = "the grid's " + std::to_string(geometry_.pointCount()) +
                  " density samples exceed this driver's largest buffer texture (" +
                  std::to_string(maxTexels) + " texels)";
@@ -222,7 +233,7 @@ bool GpuTerrainMesher::configure(const Project& project)
         s != densitySpecialisation_ || !densityPass_.valid()) {
         densitySpecialisation_ = s;
         vertexPasses_[1].release();
-        if (!densityPass_.buildCompute("mc_density.comp", s) ||
+        if (!densityPass_.buildCompute("mc_density.comp", passDefines() + s) ||
             (longRangeFromFunction() && !vertexPass().valid())) {
             error_ = densityPass_.valid() ? vertexPasses_[1].error() : densityPass_.error();
             densitySpecialisation_.clear();

@@ -45,6 +45,9 @@ public:
         // as the CPU does. Auto: the function on GPUs, the field on llvmpipe, where the function costs
         // ~5x the whole rebuild.
         enum class LongRange { Auto, Function, CoarseField } longRange = LongRange::Auto;
+        // How passes read the field: through a buffer texture (auto on llvmpipe, ~2x faster there) or
+        // from the storage buffer (auto elsewhere: it holds grids larger than a buffer texture may).
+        enum class FieldReads { Auto, BufferTexture, StorageBuffer } fieldReads = FieldReads::Auto;
     };
 
     GpuTerrainMesher();
@@ -55,6 +58,7 @@ public:
     // With a context current; false with error() set when compute is unavailable or a program fails.
     bool initialize();
     const std::string& error() const { return error_; }
+    // Before initialize().
     void setLimits(const Limits& limits) { limits_ = limits; }
 
     // Starts making the project's terrain, superseding a request in progress; returns how many blocks
@@ -126,6 +130,10 @@ private:
     Limits limits_;
     std::string error_;
     GpuDensity density_;
+    // Whether the passes read the field through a buffer texture (Limits::fieldReads).
+    bool fieldFromTexels() const;
+    // The #defines every pass is built with (mc_common.glsl's STRATA_FIELD_TEXELS).
+    std::string passDefines() const;
     // The vertex pass for the current long-range choice, built on first use.
     const ShaderProgram& vertexPass();
 

@@ -36,14 +36,18 @@ layout(std430, binding = 0) buffer CellList
     uvec4 u_cellList[];
 };
 
-// The grid's samples, x fastest (core's ScalarField layout): written by the density pass as a storage
-// buffer, read by the others through an R32F buffer texture over the same buffer (texture unit 14), which
-// llvmpipe fetches ~2x faster than a storage buffer load (a bounds-checked loop over the lanes there).
-layout(std430, binding = 3) writeonly buffer Field
+// The grid's samples, x fastest (core's ScalarField layout), written by the density pass as a storage
+// buffer. With STRATA_FIELD_TEXELS 1 (render/GpuTerrainMesher: on llvmpipe) the others read them through
+// an R32F buffer texture over the same buffer (texture unit 14), ~2x faster than a storage buffer load
+// there (a bounds-checked loop over the lanes); elsewhere from the storage buffer, which holds grids
+// larger than a buffer texture may (2^27 texels on NVIDIA).
+layout(std430, binding = 3) buffer Field
 {
     float u_field[];
 };
+#if STRATA_FIELD_TEXELS
 layout(binding = 14) uniform samplerBuffer u_fieldTexels;
+#endif
 
 uniform ivec3 u_points;       // grid sample points per axis
 uniform vec3 u_gridOrigin;
@@ -52,7 +56,11 @@ uniform int u_cells;          // cells per block side
 
 float strata_fieldAt(ivec3 g)
 {
+#if STRATA_FIELD_TEXELS
     return texelFetch(u_fieldTexels, (g.z * u_points.y + g.y) * u_points.x + g.x).x;
+#else
+    return u_field[(g.z * u_points.y + g.y) * u_points.x + g.x];
+#endif
 }
 
 // This invocation's block-local coordinate and job, for a one-dimensional dispatch over extent^3 items per

@@ -158,6 +158,16 @@ TEST_F(GpuTerrain, LongRaysFromTheDensityFunctionAgreeWithTheCpu)
     for (const char* name : {"torus", "terrain"}) expectGpuMeshMatchesCpu(name, limits, 0.03);
 }
 
+// Passes that read the field from the storage buffer (hardware drivers' default, for grids larger than a
+// buffer texture may be) make the same mesh as through the buffer texture (llvmpipe's).
+TEST_F(GpuTerrain, FieldReadsFromTheStorageBufferAgreeWithTheCpu)
+{
+    GpuTerrainMesher::Limits limits;
+    limits.longRange = GpuTerrainMesher::Limits::LongRange::CoarseField;
+    limits.fieldReads = GpuTerrainMesher::Limits::FieldReads::StorageBuffer;
+    for (const char* name : {"torus", "terrain"}) expectGpuMeshMatchesCpu(name, limits, 1e-3);
+}
+
 TEST_F(GpuTerrain, OnlyTheBlocksWhoseInputsChangedAreRebuilt)
 {
     Project p = bundled("sphere");
