@@ -85,7 +85,7 @@ void TerrainViewport::initializeGL()
     const std::string rendererName = render::glRendererName();
     render::MesherChoice choice = render::chooseMesher({}, rendererName);
     if (render::isSoftwareRenderer(rendererName)) {
-        // Dispatches run on this thread there: two blocks per slice keep each under ~0.1 s.
+        // Dispatches run on this thread there: two blocks per slice keep each at ~25 ms (docs/benchmarks.md).
         render::GpuTerrainMesher::Limits limits;
         limits.maxBatchBlocks = 2;
         gpu_->setLimits(limits);
