@@ -1,8 +1,15 @@
 #pragma once
 // GPU marching cubes with OpenGL 4.3 compute, after GPU Gems 3 ch. 1 (Geiss): per block, the density at
-// its sample points (the same density source as the CPU, shaders/density.glsl), one vertex per crossed
-// edge with gradient normal and ambient occlusion, then each cell's triangles from core's tables, appended
-// to the block's range of a vertex and an index pool; drawn with one multi-draw-indirect command per block.
+// its sample points (the same density source as the CPU, shaders/density.glsl; mc_density.comp), the
+// crossed edges and the cells with triangles listed (mc_edges.comp), then over those lists one vertex per
+// crossed edge with gradient normal and ambient occlusion (mc_vertices.comp) and each cell's triangles from
+// core's tables (mc_triangles.comp), into the block's range of a vertex and an index pool; drawn with one
+// multi-draw-indirect command per block.
+//
+// Written for llvmpipe as much as for hardware (docs/benchmarks.md): llvmpipe runs 8 lanes at a time,
+// both sides of every if and every loop body at least once, and each storage-buffer access and atomic as a
+// loop over the lanes. Hence lists before costly work, compile-time choices (the project's density
+// specialisation, the long-range source) rather than uniform switches, and buffer textures for reads.
 //
 // Geiss gives each block a 3-D texture with a margin. Here the blocks' samples share one buffer over the
 // whole grid instead: a block reads its neighbours' samples for gradients and short occlusion rays, so no

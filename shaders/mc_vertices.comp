@@ -7,9 +7,9 @@
 // Each step is the CPU's arithmetic (core/MarchingCubesMesher.cpp, core/AmbientOcclusion.cpp).
 //
 // STRATA_MAX_AO_RAYS (core's AoRayPlan::kMaxRays) and STRATA_LONG_RANGE_FUNCTION (0 or 1) are defined by
-// render/GpuTerrainMesher. The latter picks the long-range source at
-// compile time: llvmpipe runs both sides of every if, even one on a uniform, so a density function behind
-// a uniform switch would cost its full price on every sample there.
+// render/GpuTerrainMesher. The latter picks the long-range source at compile time: llvmpipe runs both
+// sides of every if, even one on a uniform, so a density function behind a uniform switch would cost its
+// full price on every sample there.
 layout(local_size_x = 64) in;
 
 #include "density_gpu.glsl"
