@@ -35,11 +35,13 @@ float sampleField(const ScalarField& field, glm::vec3 p)
     const GridGeometry& g = field.geometry;
     const glm::vec3 u =
         glm::clamp((p - g.origin) * (1.0f / g.spacing), glm::vec3(0.0f), glm::vec3(g.points - 1));
-    // u >= 0, so truncation is floor; the top sample interpolates within the last cell.
-    const int i = std::min(int(u.x), g.points.x - 2), j = std::min(int(u.y), g.points.y - 2),
-              k = std::min(int(u.z), g.points.z - 2);
+    // u >= 0, so truncation is floor; the top sample interpolates within the last cell. An axis of one
+    // point (a coarse copy of an axis under 4 cells) has no cell: it reads that point (t = 0, no step).
+    const glm::ivec3 cell = glm::max(g.points - 2, 0);
+    const int i = std::min(int(u.x), cell.x), j = std::min(int(u.y), cell.y), k = std::min(int(u.z), cell.z);
     const glm::vec3 t = u - glm::vec3(float(i), float(j), float(k));
-    const size_t sx = 1, sy = size_t(g.points.x), sz = sy * size_t(g.points.y);
+    const size_t sx = g.points.x > 1 ? 1 : 0, sy = g.points.y > 1 ? size_t(g.points.x) : 0,
+                 sz = g.points.z > 1 ? size_t(g.points.x) * size_t(g.points.y) : 0;
     const float* v = field.values.data() + field.index(i, j, k);
     const float c00 = glm::mix(v[0], v[sx], t.x), c10 = glm::mix(v[sy], v[sy + sx], t.x);
     const float c01 = glm::mix(v[sz], v[sz + sx], t.x), c11 = glm::mix(v[sz + sy], v[sz + sy + sx], t.x);

@@ -14,7 +14,7 @@
 namespace strata::render {
 namespace {
 
-constexpr int kGroupSize = 256; // local_size_x of the passes over points and cells
+constexpr int kGroupSize = 256; // local_size_x of the passes over sample points (density, listing, coarse)
 // Storage buffer bindings of the passes (GL 4.3 promises 8), and uniform buffer bindings (0 is the
 // density's, GpuDensity): the tables, and the vertex pass's occlusion directions.
 constexpr GLuint kCellListBinding = 0, kJobsBinding = 1, kCountersBinding = 2, kFieldBinding = 3,
@@ -29,7 +29,7 @@ constexpr GLuint kTablesBinding = 1, kAoDirectionsBinding = 2;
 constexpr GLuint kFieldUnit = 14, kCoarseUnit = 13;
 constexpr size_t kCounterStride = 4; // uints per block in the counters buffer
 
-// shaders/mc_triangles.comp's MarchingCubesTables block, std140.
+// shaders/mc_tables.glsl's MarchingCubesTables block, std140.
 struct GpuTables {
     uint32_t cases[256][4];
     int32_t cornerOffset[8][4];
@@ -115,7 +115,9 @@ bool GpuTerrainMesher::initialize()
             return false;
         }
     }
-    if (!vertexPass().valid()) return false;
+    // The density-function variant of the vertex pass, like the density pass, is built for the project's
+    // specialisation at the first request (configure).
+    if (!longRangeFromFunction() && !vertexPass().valid()) return false;
     GpuTables t{};
     for (int c = 0; c < 256; ++c) {
         uint64_t edges = ~uint64_t(0);
@@ -310,14 +312,18 @@ int GpuTerrainMesher::request(const Project& project)
         fieldKeys_.assign(size_t(blockCount), 0);
     }
 
-    std::vector<int> dirty, unsampled;
+    // Blocks to sample are those whose samples in field_ are not the project's; blocks whose mesh changes
+    // shape are those whose current mesh was made from other samples (a superseded build may have sampled
+    // the new density without meshing it).
+    std::vector<int> dirty, unsampled, reshaped;
     for (int b = 0; b < blockCount; ++b) {
         if (state_[size_t(b)].key == keys[size_t(b)]) continue;
         dirty.push_back(b);
         if (fieldKeys_[size_t(b)] != fieldKeys[size_t(b)]) unsampled.push_back(b);
+        if (state_[size_t(b)].fieldKey != fieldKeys[size_t(b)]) reshaped.push_back(b);
     }
     if (dirty.empty()) return 0;
-    startBuild(std::move(keys), dirty, unsampled);
+    startBuild(std::move(keys), dirty, reshaped);
     build_.fieldKeys = std::move(fieldKeys);
     build_.densityQueue = std::move(unsampled);
     build_.sampled = int(build_.densityQueue.size());
@@ -539,7 +545,7 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     glUniform3fv(vp.uniform("u_inverseSpacing"), 1, &inverse.x);
     glUniform1i(vp.uniform("u_midpoint"), midpoint_ ? 1 : 0);
     const bool occlude = ao_.strength > 0.0f && ao_.rays > 0;
-    glUniform1i(vp.uniform("u_aoRays"), occlude ? ao_.rays : 0);
+    glUniform1i(vp.uniform("u_aoRays"), occlude ? std::min(ao_.rays, AoRayPlan::kMaxRays) : 0);
     glUniform1i(vp.uniform("u_aoShortSamples"), AoRayPlan::kShortSamples);
     glUniform1i(vp.uniform("u_aoLongSamples"), AoRayPlan::kLongSamples);
     glUniform1f(vp.uniform("u_aoStart"), plan.start);
@@ -647,6 +653,7 @@ void GpuTerrainMesher::swap()
     for (size_t b = 0; b < state_.size(); ++b) {
         BlockState& s = state_[b];
         s.key = build_.keys[b];
+        if (!build_.fieldKeys.empty()) s.fieldKey = build_.fieldKeys[b];
         s.vertices = build_.vertices[b];
         s.indices = build_.indices[b];
         s.range = build_.ranges[b];

@@ -101,6 +101,7 @@ private:
     };
     struct BlockState {
         uint64_t key = 0;
+        uint64_t fieldKey = 0;              // the samples the current mesh was made from
         uint32_t vertices = 0, indices = 0; // in the current mesh
         Range range;                        // in the front pool
     };
@@ -121,7 +122,7 @@ private:
     };
 
     bool configure(const Project& project);
-    // `resampled`: the blocks among `blocks` whose samples change.
+    // `resampled`: the blocks among `blocks` whose mesh is made from other samples than the current one.
     void startBuild(std::vector<uint64_t> keys, const std::vector<int>& blocks,
                     const std::vector<int>& resampled);
     void layoutBackPool(const std::vector<uint32_t>& vertexNeed, const std::vector<uint32_t>& indexNeed,

@@ -76,9 +76,11 @@ bool insideVolume(vec3 p)
 float sampleGrid(vec3 p, vec3 inverseSpacing, ivec3 points, bool coarse)
 {
     vec3 u = clamp((p - u_gridOrigin) * inverseSpacing, vec3(0.0), vec3(points - 1));
-    ivec3 i = min(ivec3(u), points - 2);
+    // An axis of one point (a coarse copy of an axis under 4 cells) reads that point: t = 0, no step.
+    ivec3 i = min(ivec3(u), max(points - 2, ivec3(0)));
     vec3 t = u - vec3(i);
-    ivec3 sx = ivec3(1, 0, 0), sy = ivec3(0, 1, 0), sz = ivec3(0, 0, 1);
+    ivec3 step = min(points - 1, ivec3(1));
+    ivec3 sx = ivec3(step.x, 0, 0), sy = ivec3(0, step.y, 0), sz = ivec3(0, 0, step.z);
     // `coarse` is a constant at each call, so each line compiles to one fetch.
     float v000 = coarse ? coarseAt(i) : strata_fieldAt(i);
     float v100 = coarse ? coarseAt(i + sx) : strata_fieldAt(i + sx);

@@ -100,6 +100,12 @@ TEST(Density, GridEvaluationMatchesPointEvaluation)
     EXPECT_EQ(sampleField(grid, {5.0f, g.position(0, 5, 0).y, 1.5f}), grid.at(8, 5, 8));
     EXPECT_EQ(sampleField(grid, {-9.0f, -20.0f, g.position(0, 0, 2).z}), grid.at(0, 0, 2));
     const float between = 0.5f * (grid.at(8, 5, 8) + grid.at(8, 6, 8));
+    // An axis of a single point (a coarse copy of a thin volume) is read at that point, inside its buffer.
+    ScalarField sheet;
+    sheet.resize(GridGeometry{glm::ivec3(3, 1, 2), glm::vec3(0.0f), glm::vec3(1.0f)});
+    for (size_t n = 0; n < sheet.values.size(); ++n) sheet.values[n] = float(n);
+    EXPECT_EQ(sampleField(sheet, {0.5f, 0.7f, 1.0f}), 0.5f * (sheet.at(0, 0, 1) + sheet.at(1, 0, 1)));
+    EXPECT_EQ(sampleField(sheet, {2.0f, -3.0f, 0.0f}), sheet.at(2, 0, 0));
     EXPECT_NEAR(sampleField(grid, {7.0f, 0.5f * (g.position(0, 5, 0).y + g.position(0, 6, 0).y), 9.0f}),
                 between, 1e-6f);
 }

@@ -94,9 +94,9 @@ TEST_F(GpuTerrain, DensityAgreesWithTheCpuAtRandomPointsNoiseIncluded)
 
 // The GPU mesh of a project against the CPU path's: triangle counts, every GPU vertex on the CPU surface
 // with the same normal, and the mean occlusion difference within `aoTolerance`.
-void expectGpuMeshMatchesCpu(const char* name, const GpuTerrainMesher::Limits& limits, double aoTolerance)
+void expectGpuMeshMatchesCpu(const Project& p, const char* name, const GpuTerrainMesher::Limits& limits,
+                             double aoTolerance)
 {
-    const Project p = bundled(name);
     TerrainBuilder builder;
     Mesh cpu;
     builder.build(p, cpu);
@@ -146,7 +146,7 @@ TEST_F(GpuTerrain, MeshesOfTheBundledProjectsAgreeWithTheCpuMesher)
     GpuTerrainMesher::Limits limits;
     limits.longRange = GpuTerrainMesher::Limits::LongRange::CoarseField;
     for (const char* name : {"cascades", "sphere", "torus", "terrain"})
-        expectGpuMeshMatchesCpu(name, limits, 1e-3);
+        expectGpuMeshMatchesCpu(bundled(name), name, limits, 1e-3);
 }
 
 // Long rays from the density function (hardware drivers' default, as Geiss takes them): the CPU's coarse
@@ -155,7 +155,7 @@ TEST_F(GpuTerrain, LongRaysFromTheDensityFunctionAgreeWithTheCpu)
 {
     GpuTerrainMesher::Limits limits;
     limits.longRange = GpuTerrainMesher::Limits::LongRange::Function;
-    for (const char* name : {"torus", "terrain"}) expectGpuMeshMatchesCpu(name, limits, 0.03);
+    for (const char* name : {"torus", "terrain"}) expectGpuMeshMatchesCpu(bundled(name), name, limits, 0.03);
 }
 
 // Passes that read the field from the storage buffer (hardware drivers' default, for grids larger than a
@@ -165,7 +165,22 @@ TEST_F(GpuTerrain, FieldReadsFromTheStorageBufferAgreeWithTheCpu)
     GpuTerrainMesher::Limits limits;
     limits.longRange = GpuTerrainMesher::Limits::LongRange::CoarseField;
     limits.fieldReads = GpuTerrainMesher::Limits::FieldReads::StorageBuffer;
-    for (const char* name : {"torus", "terrain"}) expectGpuMeshMatchesCpu(name, limits, 1e-3);
+    for (const char* name : {"torus", "terrain"}) expectGpuMeshMatchesCpu(bundled(name), name, limits, 1e-3);
+}
+
+// A volume only 3 cells high: its coarse copy has a single point on that axis, which the long rays read
+// without stepping off it (CPU and GPU alike).
+TEST_F(GpuTerrain, AVolumeThinnerThanTheCoarseStrideAgreesWithTheCpu)
+{
+    Project p = bundled("terrain");
+    p.grid.blocksX = p.grid.blocksZ = 40;
+    p.grid.blocksY = 1;
+    p.grid.voxelsPerBlock = 3;
+    p.grid.boundsMin.y = p.density.groundHeight - 0.3f;
+    p.grid.boundsMax.y = p.density.groundHeight + 0.3f;
+    GpuTerrainMesher::Limits limits;
+    limits.longRange = GpuTerrainMesher::Limits::LongRange::CoarseField;
+    expectGpuMeshMatchesCpu(p, "thin terrain", limits, 1e-3);
 }
 
 TEST_F(GpuTerrain, OnlyTheBlocksWhoseInputsChangedAreRebuilt)
@@ -205,8 +220,6 @@ TEST_F(GpuTerrain, OnlyTheBlocksWhoseInputsChangedAreRebuilt)
     gpu.release();
 }
 
-// A density edit superseded before its samples were evaluated must not leave them counted as evaluated: an
-// occlusion edit on top of it still needs the new density.
 // The density programs are built for the project's preset and pillar and octave counts: edits that change
 // them rebuild the programs, and the mesh still matches the CPU's (the density function read from the
 // same parameters the other way).
@@ -239,6 +252,8 @@ TEST_F(GpuTerrain, EditsOfThePresetOrTheCountsRebuildTheDensityProgram)
     gpu.release();
 }
 
+// A density edit superseded before its samples were evaluated must not leave them counted as evaluated: an
+// occlusion edit on top of it still needs the new density.
 TEST_F(GpuTerrain, ADensityEditSupersededBeforeSamplingIsStillSampled)
 {
     Project p = bundled("sphere");
@@ -258,6 +273,31 @@ TEST_F(GpuTerrain, ADensityEditSupersededBeforeSamplingIsStillSampled)
     EXPECT_EQ(gpu.stats().triangles, fresh.stats().triangles);
     gpu.release();
     fresh.release();
+}
+
+// A density edit sampled, then superseded before its meshing: the build after it still sizes the blocks
+// for the new surface (the drawn mesh was made from other samples), so none has to run again.
+TEST_F(GpuTerrain, ADensityEditSampledButSupersededStillSizesTheBlocksForTheNewSurface)
+{
+    Project p = bundled("sphere");
+    GpuTerrainMesher gpu;
+    GpuTerrainMesher::Limits limits;
+    limits.maxBatchBlocks = p.grid.blocksX * p.grid.blocksY * p.grid.blocksZ; // one density batch
+    gpu.setLimits(limits);
+    ASSERT_TRUE(gpu.initialize());
+    gpu.request(p);
+    gpu.finish();
+    const size_t before = gpu.stats().triangles;
+    p.density.radius *= 1.4f;
+    gpu.request(p);
+    gpu.step(0.0); // the density batch, no meshing
+    p.ao.strength = 0.5f;
+    gpu.request(p);
+    gpu.finish();
+    EXPECT_EQ(gpu.stats().blocksSampled, 0) << "the samples were already the new density's";
+    EXPECT_GT(gpu.stats().triangles, before * 5 / 4) << "the surface grew";
+    EXPECT_EQ(gpu.stats().blocksRetried, 0);
+    gpu.release();
 }
 
 TEST_F(GpuTerrain, ABlockThatOutgrowsItsRangeIsRunAgainBeforeTheSwap)
