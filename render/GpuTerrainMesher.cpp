@@ -107,17 +107,10 @@ bool GpuTerrainMesher::initialize()
         return false;
     }
     softwareRenderer_ = isSoftwareRenderer(glRendererName());
-    for (auto [program, name] :
-         {std::pair{&coarsePass_, "mc_coarse.comp"}, std::pair{&edgePass_, "mc_edges.comp"},
-          std::pair{&dispatchPass_, "mc_dispatch.comp"}, std::pair{&trianglePass_, "mc_triangles.comp"}}) {
-        if (!program->buildCompute(name, passDefines())) {
-            error_ = program->error();
-            return false;
-        }
-    }
-    // The density-function variant of the vertex pass, like the density pass, is built for the project's
-    // specialisation at the first request (configure).
-    if (!longRangeFromFunction() && !vertexPass().valid()) return false;
+    // Built for the default project here, so that a program that does not build is reported now; a request
+    // for other blocks or another density rebuilds what depends on them.
+    const Project defaults = Project::defaults();
+    if (!buildPasses(defaults.grid.voxelsPerBlock, densitySpecialisation(defaults.density))) return false;
     GpuTables t{};
     for (int c = 0; c < 256; ++c) {
         uint64_t edges = ~uint64_t(0);
@@ -177,7 +170,41 @@ bool GpuTerrainMesher::fieldFromTexels() const
 
 std::string GpuTerrainMesher::passDefines() const
 {
-    return fieldFromTexels() ? "#define STRATA_FIELD_TEXELS 1\n" : "#define STRATA_FIELD_TEXELS 0\n";
+    return std::string(fieldFromTexels() ? "#define STRATA_FIELD_TEXELS 1\n"
+                                         : "#define STRATA_FIELD_TEXELS 0\n") +
+           "#define STRATA_CELLS " + std::to_string(passCells_) + "\n";
+}
+
+bool GpuTerrainMesher::buildPasses(int cells, const std::string& density)
+{
+    if (cells == passCells_ && density == densitySpecialisation_) return true;
+    const bool allPasses = cells != passCells_;
+    passCells_ = cells;
+    densitySpecialisation_ = density;
+    bool ok = true;
+    if (allPasses) {
+        for (auto [program, name] :
+             {std::pair{&coarsePass_, "mc_coarse.comp"}, std::pair{&edgePass_, "mc_edges.comp"},
+              std::pair{&dispatchPass_, "mc_dispatch.comp"},
+              std::pair{&trianglePass_, "mc_triangles.comp"}}) {
+            if (ok && !program->buildCompute(name, passDefines())) {
+                error_ = program->error();
+                ok = false;
+            }
+        }
+        vertexPasses_[0].release();
+    }
+    vertexPasses_[1].release();
+    if (ok && !densityPass_.buildCompute("mc_density.comp", passDefines() + density)) {
+        error_ = densityPass_.error();
+        ok = false;
+    }
+    if (ok && !vertexPass().valid()) ok = false; // the variant in use; the other is built when chosen
+    if (!ok) {
+        passCells_ = 0;
+        densitySpecialisation_.clear();
+    }
+    return ok;
 }
 
 const ShaderProgram& GpuTerrainMesher::vertexPass()
@@ -230,18 +257,9 @@ bool GpuTerrainMesher::configure(const Project& project)
         fieldBytes_ = fieldBytes;
     }
     density_.update(project.density);
-    // Programs that evaluate the density are built for the project's preset and loop counts.
-    if (const std::string s = densitySpecialisation(project.density);
-        s != densitySpecialisation_ || !densityPass_.valid()) {
-        densitySpecialisation_ = s;
-        vertexPasses_[1].release();
-        if (!densityPass_.buildCompute("mc_density.comp", passDefines() + s) ||
-            (longRangeFromFunction() && !vertexPass().valid())) {
-            error_ = densityPass_.valid() ? vertexPasses_[1].error() : densityPass_.error();
-            densitySpecialisation_.clear();
-            return false;
-        }
-    }
+    // The passes are built for the project's block size, and those that evaluate the density for its
+    // preset and loop counts.
+    if (!buildPasses(cells_, densitySpecialisation(project.density))) return false;
 
     constexpr int stride = AoRayPlan::kLongRangeStride;
     coarseGeometry_ = geometry_;
@@ -477,7 +495,6 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
         glUniform3iv(p.uniform("u_points"), 1, &geometry_.points.x);
         glUniform3fv(p.uniform("u_gridOrigin"), 1, &geometry_.origin.x);
         glUniform3fv(p.uniform("u_gridSpacing"), 1, &geometry_.spacing.x);
-        glUniform1i(p.uniform("u_cells"), cells_);
         glUniform1i(p.uniform("u_jobCount"), k);
     };
     auto run = [&](const ShaderProgram& p, int extent) {
@@ -743,6 +760,7 @@ void GpuTerrainMesher::release()
     dispatchPass_.release();
     for (ShaderProgram& p : vertexPasses_) p.release();
     densitySpecialisation_.clear();
+    passCells_ = 0;
     trianglePass_.release();
     density_.release();
     for (GLuint* b : {&tables_, &aoDirections_, &jobs_, &counters_, &edgeVertex_, &commands_, &field_,

@@ -140,13 +140,17 @@ private:
     GpuDensity density_;
     // Whether the passes read the field through a buffer texture (Limits::fieldReads).
     bool fieldFromTexels() const;
-    // The #defines every pass is built with (mc_common.glsl's STRATA_FIELD_TEXELS).
+    // The #defines every pass is built with (mc_common.glsl's STRATA_FIELD_TEXELS and STRATA_CELLS).
     std::string passDefines() const;
+    // Builds the passes for `cells` per block side and the density specialisation, each program only
+    // when what it depends on changed; false with error() set.
+    bool buildPasses(int cells, const std::string& densitySpecialisation);
     // The vertex pass for the current long-range choice, built on first use.
     const ShaderProgram& vertexPass();
 
     ShaderProgram densityPass_, coarsePass_, edgePass_, dispatchPass_, trianglePass_;
     ShaderProgram vertexPasses_[2]; // long occlusion rays from the coarse field, from the density function
+    int passCells_ = 0;             // the block size the passes were built for
     std::string densitySpecialisation_; // what densityPass_ and vertexPasses_[1] were built for
     GLuint tables_ = 0, aoDirections_ = 0, jobs_ = 0, counters_ = 0, edgeVertex_ = 0, commands_ = 0;
     GLuint field_ = 0, coarse_ = 0, vertexList_ = 0, cellList_ = 0, vao_ = 0;

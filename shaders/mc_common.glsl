@@ -52,7 +52,10 @@ layout(binding = 14) uniform samplerBuffer u_fieldTexels;
 uniform ivec3 u_points;       // grid sample points per axis
 uniform vec3 u_gridOrigin;
 uniform vec3 u_gridSpacing;
-uniform int u_cells;          // cells per block side
+// Cells per block side, a constant: programs are built for the project's blocks (STRATA_CELLS, defined by
+// render/GpuTerrainMesher), so index arithmetic divides by constants (multiplies; llvmpipe divides by a
+// variable one lane at a time).
+const int strata_cells = STRATA_CELLS;
 
 float strata_fieldAt(ivec3 g)
 {

@@ -10,7 +10,7 @@ void main()
 {
     ivec3 q;
     int job;
-    if (!strata_jobInvocation(u_cells + 1, q, job)) return;
+    if (!strata_jobInvocation(strata_cells + 1, q, job)) return;
     ivec3 g = u_jobs[job].firstPoint.xyz + q;
     // The CPU grid's arithmetic (origin + spacing * index), so both sample the same points.
     vec3 p = u_gridOrigin + u_gridSpacing * vec3(g);

@@ -19,10 +19,10 @@ void main()
 {
     ivec3 q;
     int job;
-    if (!strata_jobInvocation(u_cells + 1, q, job)) return;
+    if (!strata_jobInvocation(strata_cells + 1, q, job)) return;
     MarchJob j = u_jobs[job];
     ivec3 g = j.firstPoint.xyz + q;
-    int points = u_cells + 1;
+    int points = strata_cells + 1;
     uint block = uint(j.firstPoint.w);
 
     // The corners of the cell at this point, in the tables' order; past the grid's last point (no cell
@@ -36,9 +36,9 @@ void main()
 
     // The edges from this point along +x, +y, +z (corners 1, 3, 4): the block's when they do not leave it.
     bool inside0 = corner[0] > 0.0;
-    bvec3 crossed = bvec3(q.x < u_cells && (corner[1] > 0.0) != inside0,
-                          q.y < u_cells && (corner[3] > 0.0) != inside0,
-                          q.z < u_cells && (corner[4] > 0.0) != inside0);
+    bvec3 crossed = bvec3(q.x < strata_cells && (corner[1] > 0.0) != inside0,
+                          q.y < strata_cells && (corner[3] > 0.0) != inside0,
+                          q.z < strata_cells && (corner[4] > 0.0) != inside0);
     uint count = uint(crossed.x) + uint(crossed.y) + uint(crossed.z);
     if (count > 0u) {
         uint v = atomicAdd(u_counters[block * 4u + 0u], count);
@@ -57,11 +57,11 @@ void main()
 
     // A cell with triangles reserves its indices here and is listed with where they go.
     uint n = u_case[cubeCase].z * 3u;
-    if (all(lessThan(q, ivec3(u_cells))) && n > 0u) {
+    if (all(lessThan(q, ivec3(strata_cells))) && n > 0u) {
         uint base = atomicAdd(u_counters[block * 4u + 1u], n);
         if (base + n <= j.pool.w) {
             uint slot = atomicAdd(u_cellListCount, 1u);
-            u_cellList[slot] = uvec4(uint(job), uint((q.z * u_cells + q.y) * u_cells + q.x), cubeCase, base);
+            u_cellList[slot] = uvec4(uint(job), uint((q.z * strata_cells + q.y) * strata_cells + q.x), cubeCase, base);
         }
     }
 }

@@ -23,10 +23,10 @@ void main()
     int job = int(item.x);
     MarchJob j = u_jobs[job];
     int cell = int(item.y);
-    ivec3 c = ivec3(cell % u_cells, (cell / u_cells) % u_cells, cell / (u_cells * u_cells));
+    ivec3 c = ivec3(cell % strata_cells, (cell / strata_cells) % strata_cells, cell / (strata_cells * strata_cells));
     uvec4 entry = u_case[item.z];
     uint n = entry.z * 3u;
-    int points = u_cells + 1;
+    int points = strata_cells + 1;
     for (uint k = 0u; k < n; k++) {
         uint word = k < 8u ? entry.x : entry.y;
         ivec4 e = u_cellEdge[(word >> ((k & 7u) * 4u)) & 15u];

@@ -152,7 +152,7 @@ void main()
     if (i >= u_vertexListCount) return;
     uvec4 item = u_vertexList[i];
     MarchJob j = u_jobs[item.x];
-    int points = u_cells + 1;
+    int points = strata_cells + 1;
     int axis = int(item.y % 3u);
     int point = int(item.y / 3u) - int(item.x) * points * points * points;
     ivec3 q = ivec3(point % points, (point / points) % points, point / (points * points));

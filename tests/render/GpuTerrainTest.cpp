@@ -220,10 +220,10 @@ TEST_F(GpuTerrain, OnlyTheBlocksWhoseInputsChangedAreRebuilt)
     gpu.release();
 }
 
-// The density programs are built for the project's preset and pillar and octave counts: edits that change
-// them rebuild the programs, and the mesh still matches the CPU's (the density function read from the
-// same parameters the other way).
-TEST_F(GpuTerrain, EditsOfThePresetOrTheCountsRebuildTheDensityProgram)
+// The programs are built for the project's block size, and the density programs for its preset and pillar
+// and octave counts: edits that change them rebuild the programs, and the mesh still matches the CPU's
+// (the density function read from the same parameters the other way).
+TEST_F(GpuTerrain, EditsOfTheBlockSizePresetOrCountsRebuildThePrograms)
 {
     Project p = bundled("cascades");
     p.grid.blocksX = p.grid.blocksZ = 2;
@@ -249,6 +249,11 @@ TEST_F(GpuTerrain, EditsOfThePresetOrTheCountsRebuildTheDensityProgram)
     p.density.preset = DensityPreset::Torus;
     p.density.centre = {0.0f, 0.0f, 0.0f};
     expectCpuTriangles("torus");
+    // The passes are built for the block size too (constant index arithmetic).
+    p.grid.voxelsPerBlock = 16;
+    p.grid.blocksX = p.grid.blocksZ = 3;
+    p.grid.blocksY = 6;
+    expectCpuTriangles("blocks of 16");
     gpu.release();
 }
 
