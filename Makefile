@@ -27,7 +27,8 @@ BENCH_ENV := GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967296:glibc.malloc.
 
 bench: build
 	@$(BENCH_ENV) $(BUILD)/tests/bench/strata_bench --benchmark_repetitions=7 --benchmark_report_aggregates_only=true $(BENCH_ARGS)
-	@$(BENCH_ENV) $(BUILD)/tests/bench/strata_gpu_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true $(GPU_BENCH_ARGS)
+	@$(BENCH_ENV) $(BUILD)/tests/bench/strata_gpu_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
+		--benchmark_report_aggregates_only=true $(GPU_BENCH_ARGS)
 
 clean:
 	rm -rf build
