@@ -357,7 +357,7 @@ void GpuTerrainMesher::rebuildBlock(int block)
 }
 
 void GpuTerrainMesher::startBuild(std::vector<uint64_t> keys, const std::vector<int>& blocks,
-                                  const std::vector<int>& resampled)
+                                  const std::vector<int>& reshaped)
 {
     build_ = Build{};
     build_.active = true;
@@ -373,7 +373,7 @@ void GpuTerrainMesher::startBuild(std::vector<uint64_t> keys, const std::vector<
     const size_t n = state_.size();
     std::vector<uint32_t> vertexNeed(n), indexNeed(n);
     std::vector<Range> frontRanges(n);
-    std::vector<bool> copy(n, true), resample(n, false);
+    std::vector<bool> copy(n, true), reshape(n, false);
     uint64_t surfaceVertices = 0, surfaceIndices = 0, surfaceBlocks = 0;
     for (size_t b = 0; b < n; ++b) {
         vertexNeed[b] = state_[b].vertices;
@@ -383,7 +383,7 @@ void GpuTerrainMesher::startBuild(std::vector<uint64_t> keys, const std::vector<
         surfaceIndices += state_[b].indices;
         surfaceBlocks += state_[b].indices > 0 ? 1 : 0;
     }
-    for (int b : resampled) resample[size_t(b)] = true;
+    for (int b : reshaped) reshape[size_t(b)] = true;
     const auto meanVertices = uint32_t(surfaceVertices / std::max<uint64_t>(surfaceBlocks, 1));
     const auto meanIndices = uint32_t(surfaceIndices / std::max<uint64_t>(surfaceBlocks, 1));
     const auto fresh = uint32_t(limits_.initialVerticesPerFace * float((cells_ + 1) * (cells_ + 1)));
@@ -393,7 +393,7 @@ void GpuTerrainMesher::startBuild(std::vector<uint64_t> keys, const std::vector<
         if (s.key == 0) {
             vertexNeed[size_t(b)] = fresh;
             indexNeed[size_t(b)] = fresh * 6;
-        } else if (!resample[size_t(b)]) {
+        } else if (!reshape[size_t(b)]) {
             vertexNeed[size_t(b)] = s.vertices;
             indexNeed[size_t(b)] = s.indices;
         } else {

@@ -122,9 +122,9 @@ private:
     };
 
     bool configure(const Project& project);
-    // `resampled`: the blocks among `blocks` whose mesh is made from other samples than the current one.
+    // `reshaped`: the blocks among `blocks` whose mesh is made from other samples than the current one.
     void startBuild(std::vector<uint64_t> keys, const std::vector<int>& blocks,
-                    const std::vector<int>& resampled);
+                    const std::vector<int>& reshaped);
     void layoutBackPool(const std::vector<uint32_t>& vertexNeed, const std::vector<uint32_t>& indexNeed,
                         const Pool* copyFrom, const std::vector<Range>* copyRanges,
                         const std::vector<bool>& copyBlock);
