@@ -4,6 +4,7 @@
 // export, drag and drop, settings, bookmarks and the navigation presets.
 
 #include "ExportDialog.h"
+#include "GuiTestSettings.h"
 #include "ImageFile.h"
 #include "LightingDock.h"
 #include "MainWindow.h"
@@ -80,14 +81,7 @@ class EditorTest : public QObject {
     }
 
 private Q_SLOTS:
-    void initTestCase()
-    {
-        qputenv("STRATA_NO_DIALOGS", "1");
-        QStandardPaths::setTestModeEnabled(true);
-        QVERIFY(settingsDir_.isValid());
-        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-        QSettings().clear();
-    }
+    void initTestCase() { strata::test::isolateGuiTestSettings(settingsDir_); }
 
     void aDensityParameterEditedInItsDockRebuildsTheMesh()
     {

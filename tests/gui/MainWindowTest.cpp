@@ -2,6 +2,7 @@
 // and its statistics, and the orbit camera responds to the mouse and to F.
 
 #include "MainWindow.h"
+#include "GuiTestSettings.h"
 #include "StudioApp.h"
 #include "TerrainBuilder.h"
 #include "TerrainViewport.h"
@@ -25,15 +26,7 @@ class MainWindowTest : public QObject {
     Q_OBJECT
     QTemporaryDir settingsDir_;
 private Q_SLOTS:
-    void initTestCase()
-    {
-        qputenv("STRATA_NO_DIALOGS", "1");
-        // Settings, recent files and autosaves of these tests go to a folder of their own.
-        QStandardPaths::setTestModeEnabled(true);
-        QVERIFY(settingsDir_.isValid());
-        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-        QSettings().clear();
-    }
+    void initTestCase() { strata::test::isolateGuiTestSettings(settingsDir_); }
 
     void opensMeshesAndDrawsTheProject()
     {

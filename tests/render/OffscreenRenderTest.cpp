@@ -1,7 +1,7 @@
 // Headless rendering through surfaceless EGL (no DISPLAY) and image files through OpenImageIO.
 
 #include "OffscreenRender.h"
-#include "HeadlessGlContext.h"
+#include "HeadlessGlSuite.h"
 #include "ImageFile.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
@@ -17,13 +17,13 @@
 namespace strata::render {
 namespace {
 
-class OffscreenRender : public ::testing::Test {
+// The suite's context, and the bundled sphere meshed once for all its tests.
+class OffscreenRender : public HeadlessGlSuite {
 protected:
     static void SetUpTestSuite()
     {
-        unsetenv("DISPLAY"); // headless for real: EGL must not need an X server
-        context = new HeadlessGlContext;
-        ASSERT_TRUE(context->create()) << context->error();
+        HeadlessGlSuite::SetUpTestSuite();
+        if (::testing::Test::HasFatalFailure()) return;
         const ProjectLoad r =
             loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json"));
         ASSERT_TRUE(r.ok());
@@ -35,9 +35,10 @@ protected:
     {
         delete mesh;
         delete project;
-        delete context;
+        mesh = nullptr;
+        project = nullptr;
+        HeadlessGlSuite::TearDownTestSuite();
     }
-    static inline HeadlessGlContext* context = nullptr;
     static inline Project* project = nullptr;
     static inline Mesh* mesh = nullptr;
 };
