@@ -259,8 +259,7 @@ int renderMaterials(const Options& o, const Project& p, std::pair<int, int> size
     }
     if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
     if (int e = writeRendered(o, p, image)) return e;
-    QStringList panes;
-    for (const MaterialPane& pane : p.materials.panes) panes << materialPaneLabel(pane);
+    const QStringList panes = materialPaneLabels(p.materials.panes);
     out() << QStringLiteral("%1: %2x%3, material view%4: %5 (render on %6) -> %7\n")
                  .arg(o.project)
                  .arg(size.first)
@@ -305,7 +304,8 @@ int renderCommand(const Options& o)
 
     // The mesh from the mesher the choice names (the GPU's stays on the GPU).
     render::GpuTerrainMesher gpu;
-    render::MesherChoice choice = render::chooseMesher(o.mesher.toStdString(), render::glRendererName());
+    render::MesherChoice choice = render::chooseMesher(o.mesher.toStdString(), render::glRendererName(),
+                                                       render::MesherAsker::CommandLine);
     if (choice.kind == render::MesherKind::Gpu && !gpu.initialize())
         choice = render::gpuUnavailable(gpu.error());
     render::TerrainSource source;

@@ -18,6 +18,7 @@ add_library(strata_core STATIC
   ShapeMesh.cpp
   ProjectReader.cpp
   ProjectWriter.cpp
+  StoredPath.cpp
   ScalarField.cpp
   TerrainBuilder.cpp
 )

@@ -2,6 +2,7 @@
 
 #include "ParamTable.h"
 
+#include <algorithm>
 #include <array>
 #include <span>
 
@@ -115,6 +116,30 @@ QString materialPaneLabel(const MaterialPane& p)
     if (usesHeight(p.technique)) s += QStringLiteral(", h %1").arg(double(p.heightFactor), 0, 'g', 3);
     if (usesLayers(p.technique)) s += QStringLiteral(", %1-%2 layers").arg(p.minLayers).arg(p.maxLayers);
     return s + QStringLiteral(", ") + p.textureSet;
+}
+
+QString matchingMaterialPreset(const MaterialViewSettings& current)
+{
+    for (const MaterialPreset& preset : kPresets) {
+        const QString name = QString::fromLatin1(preset.name);
+        const auto applied = applyMaterialPreset(name, current);
+        if (applied && applied->panes == current.panes && applied->wipe == current.wipe) return name;
+    }
+    return QString();
+}
+
+QStringList materialPaneLabels(const std::vector<MaterialPane>& panes)
+{
+    const bool shapesDiffer = std::any_of(panes.begin(), panes.end(),
+                                          [&](const MaterialPane& p) { return p.shape != panes.front().shape; });
+    const auto& shapeNames = std::find_if(materialPaneFields().begin(), materialPaneFields().end(), [](const auto& f) {
+                                 return f.key == "shape";
+                             })->enumNames;
+    QStringList labels;
+    for (const MaterialPane& p : panes)
+        labels << (shapesDiffer ? toQString(shapeNames[size_t(p.shape)]) + QStringLiteral(": ") : QString()) +
+                      materialPaneLabel(p);
+    return labels;
 }
 
 } // namespace strata

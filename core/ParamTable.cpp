@@ -347,4 +347,34 @@ QString formatValue(const ParamValue& v)
         .arg(QString::number(c.x, 'g', 9), QString::number(c.y, 'g', 9), QString::number(c.z, 'g', 9));
 }
 
+QString readableName(std::string_view key)
+{
+    const QString whole = toQString(key);
+    QString last = whole.mid(whole.lastIndexOf(QLatin1Char('.')) + 1);
+    // Keys whose words alone read poorly.
+    static const std::pair<const char*, const char*> spelled[] = {
+        {"fovY", "Field of view"}, {"yTop", "Y (top)"},
+        {"yBottom", "Y (bottom)"}, {"wipe", "A/B wipe"}, {"wipePosition", "Wipe position"}};
+    for (const auto& [k, name] : spelled)
+        if (last == QLatin1String(k)) return QString::fromUtf8(name);
+    QStringList words;
+    QString word;
+    for (const QChar c : last) {
+        if (c.isUpper() && !word.isEmpty()) {
+            words << word;
+            word.clear();
+        }
+        word += c;
+    }
+    if (!word.isEmpty()) words << word;
+    for (QString& w : words) {
+        if (w.size() == 1) w = w.toUpper(); // axes: "Blocks X"
+        else if (w == QLatin1String("Ao") || w == QLatin1String("ao")) w = QStringLiteral("AO");
+        else w = w.toLower();
+    }
+    if (words.isEmpty()) return whole;
+    words.first()[0] = words.first()[0].toUpper();
+    return words.join(QLatin1Char(' '));
+}
+
 } // namespace strata

@@ -90,5 +90,8 @@ inline QString toQString(std::string_view s)
 // Human-readable forms, for messages and docs: "0.8", "true", "\"cascades\"", "[0, 0, 0]".
 QString formatValue(const ParamValue& v);
 QString typeName(ParamType t);
+// The label a panel shows for a key: its last part in words, "density.helixRatio" -> "Helix ratio",
+// "grid.blocksX" -> "Blocks X", "camera.fovY" -> "Field of view" (a few keys read better spelled out).
+QString readableName(std::string_view key);
 
 } // namespace strata

@@ -6,6 +6,7 @@
 // names the JSON path and what was expected, and loading reports all of them, not the first.
 
 #include "Project.h"
+#include "StoredPath.h"
 
 #include <QByteArray>
 #include <QJsonObject>

@@ -24,6 +24,7 @@ QString rangeText(double lo, double hi)
 struct Reader {
     std::vector<Diagnostic>& errors;
     QString baseDir;
+    QString savedFolder; // kSavedFolderKey of the document, if it has one
 
     void error(const QString& path, const QString& message) { errors.push_back({path, message}); }
 
@@ -94,8 +95,7 @@ struct Reader {
                 return std::nullopt;
             }
             QString s = v.toString();
-            if (f.type == ParamType::Path && !s.isEmpty())
-                s = QDir::cleanPath(QDir(baseDir).absoluteFilePath(s));
+            if (f.type == ParamType::Path) s = resolveStoredPath(s, baseDir, savedFolder);
             return ParamValue{s};
         }
         }
@@ -172,6 +172,7 @@ QJsonObject unknownPart(QJsonObject root)
 {
     root.remove(QStringLiteral("format"));
     root.remove(QStringLiteral("version"));
+    root.remove(QLatin1String(kSavedFolderKey));
     for (const auto& p : projectParams()) json::remove(root, *json::splitPath(toQString(p.key)));
     for (const ListDef* l :
          {&kPillarList, &kOctaveList, &kTextureSetList, &kMaterialPaneList, &kBookmarkList})
@@ -201,7 +202,7 @@ QJsonObject migrate(QJsonObject root, int /*fromVersion*/)
 ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
 {
     ProjectLoad result;
-    Reader r{result.errors, baseDir};
+    Reader r{result.errors, baseDir, {}};
 
     const QJsonValue format = input.value(QStringLiteral("format"));
     if (format.isUndefined())
@@ -227,6 +228,12 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
         return result;
     }
     const QJsonObject root = migrate(input, int(*version));
+    if (const QJsonValue saved = root.value(QLatin1String(kSavedFolderKey)); saved.isString())
+        r.savedFolder = saved.toString();
+    else if (!saved.isUndefined())
+        r.error(QLatin1String(kSavedFolderKey),
+                QStringLiteral("expected a string (the folder the file's paths were written from), got %1")
+                    .arg(json::describe(saved)));
 
     for (const QString& section : sectionNames()) {
         const QJsonValue v = root.value(section);

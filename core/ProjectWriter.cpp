@@ -31,7 +31,15 @@ QJsonValue number(double d)
     return QJsonValue(std::strtod(buf, nullptr));
 }
 
-template <class Owner> QJsonValue toJson(const FieldDef<Owner>& f, const Owner& o, const QDir& base)
+// Bundled images (Qt resources, ":/...") are the same in every build wherever the project goes: kept
+// verbatim, never made relative to a folder. Files are stored relative to the folder written against.
+QString storedPath(const QString& path, const std::optional<QDir>& base)
+{
+    if (path.isEmpty() || isBundledPath(path) || !base) return path;
+    return base->relativeFilePath(path);
+}
+
+template <class Owner> QJsonValue toJson(const FieldDef<Owner>& f, const Owner& o, const std::optional<QDir>& base)
 {
     const ParamValue v = f.get(o);
     switch (f.type) {
@@ -44,10 +52,8 @@ template <class Owner> QJsonValue toJson(const FieldDef<Owner>& f, const Owner& 
         const auto c = std::get<glm::dvec3>(v);
         return QJsonArray{number(c.x), number(c.y), number(c.z)};
     }
-    case ParamType::Path: {
-        const QString& path = std::get<QString>(v);
-        return path.isEmpty() ? path : base.relativeFilePath(path);
-    }
+    case ParamType::Path:
+        return storedPath(std::get<QString>(v), base);
     case ParamType::Enum:
     case ParamType::String:
         return std::get<QString>(v);
@@ -57,7 +63,7 @@ template <class Owner> QJsonValue toJson(const FieldDef<Owner>& f, const Owner& 
 
 template <class Element>
 QJsonArray listToJson(const std::vector<Element>& list, std::span<const FieldDef<Element>> table,
-                      const QDir& base)
+                      const std::optional<QDir>& base)
 {
     QJsonArray a;
     for (const Element& e : list) {
@@ -72,10 +78,15 @@ QJsonArray listToJson(const std::vector<Element>& list, std::span<const FieldDef
 
 QJsonObject projectToJson(const Project& p, const QString& baseDir)
 {
-    const QDir base(baseDir);
+    // No folder (the defaults, a test): paths stay as they are in memory, absolute or bundled.
+    std::optional<QDir> base;
+    if (!baseDir.isEmpty()) base = QDir(QDir(baseDir).absolutePath());
     QJsonObject root = p.unknownKeys;
     root.insert(QStringLiteral("format"), QLatin1String(kProjectFormatName));
     root.insert(QStringLiteral("version"), kProjectFormatVersion);
+    // Where the relative paths were written from: a reader that finds a file missing beside the project
+    // (an image mailed or moved alone) tries the same relative path from here.
+    if (base && !isBundledPath(baseDir)) root.insert(QLatin1String(kSavedFolderKey), base->absolutePath());
     for (const auto& f : projectParams())
         json::set(root, *json::splitPath(toQString(f.key)), toJson(f, p, base));
     json::set(root, *json::splitPath(toQString(kPillarList.key)),

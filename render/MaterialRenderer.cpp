@@ -177,12 +177,16 @@ std::vector<Label> MaterialRenderer::labelsOf(const MaterialFrame& f,
     const int scale = labelScale(f.height), margin = 8 * scale;
     // Bright enough to read as white after the view transform's highlight roll-off.
     const glm::vec4 text(3.0f, 3.0f, 3.0f, 1.0f);
+    const QStringList paneLabels = materialPaneLabels(f.panes);
     for (size_t i = 0; i < f.panes.size() && i < rects.size(); ++i) {
-        std::string words = materialPaneLabel(f.panes[i]).toStdString();
+        std::string words = paneLabels[qsizetype(i)].toStdString();
         if (f.wipe) words = std::string(i == 0 ? "A: " : "B: ") + words;
         const glm::ivec4& r = rects[i];
-        // Cut to the pane (half the view each in a wipe), with an ellipsis to say so.
-        const int room = (f.wipe ? r.z / 2 : r.z) - 2 * margin - 2 * LabelText::kPadding * scale;
+        // In a wipe, A's label stays left of the split line and B's right of it, wherever it is dragged.
+        const int line = wipeLineX(f.wipePosition, f.width);
+        const int width = !f.wipe ? r.z : i == 0 ? line - r.x : r.x + r.z - line;
+        // Cut to its room, with an ellipsis to say so.
+        const int room = width - 2 * margin - 2 * LabelText::kPadding * scale;
         const auto fits = size_t(std::max(room / (LabelText::kCellWidth * scale), 0));
         if (fits < 4) continue;
         if (words.size() > fits) words = words.substr(0, fits - 3) + "...";

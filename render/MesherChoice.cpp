@@ -11,7 +11,7 @@ bool isMesherName(const std::string& name)
     return name == "auto" || name == "gpu" || name == "cpu";
 }
 
-MesherChoice chooseMesher(std::string requested, const std::string& glRenderer)
+MesherChoice chooseMesher(std::string requested, const std::string& glRenderer, MesherAsker asker)
 {
     std::string note;
     if (requested.empty()) {
@@ -22,9 +22,16 @@ MesherChoice chooseMesher(std::string requested, const std::string& glRenderer)
     }
     if (requested == "cpu") return {MesherKind::Cpu, "CPU mesher (as requested)"};
     if (requested == "gpu") return {MesherKind::Gpu, "GPU mesher (as requested)"};
-    if (isSoftwareRenderer(glRenderer))
+    if (isSoftwareRenderer(glRenderer)) {
+        if (asker == MesherAsker::CommandLine)
+            return {MesherKind::Cpu, "CPU mesher: " + glRenderer +
+                                         " is a software renderer, where auto picks the CPU mesher as the "
+                                         "studio does, so the image matches the studio (--mesher gpu to "
+                                         "use compute)" +
+                                         note};
         return {MesherKind::Cpu, "CPU mesher: compute on " + glRenderer +
                                      " runs on the calling thread; the CPU mesher works beside the GUI" + note};
+    }
     return {MesherKind::Gpu, "GPU mesher" + note};
 }
 

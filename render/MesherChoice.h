@@ -19,9 +19,13 @@ struct MesherChoice {
     std::string reason;
 };
 
+// Who asks: the reason is worded for the place it is read (the studio's status bar, the command line).
+enum class MesherAsker { Studio, CommandLine };
+
 // `requested`: "auto", "gpu" or "cpu" (empty: $STRATA_MESHER, else auto; a $STRATA_MESHER that is none
 // of these is named in the reason and auto used). `glRenderer`: GL_RENDERER.
-MesherChoice chooseMesher(std::string requested, const std::string& glRenderer);
+MesherChoice chooseMesher(std::string requested, const std::string& glRenderer,
+                          MesherAsker asker = MesherAsker::Studio);
 // The CPU mesher, because the GPU one could not start.
 MesherChoice gpuUnavailable(const std::string& error);
 

@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 
-# Core unit tests link only strata_core: no GL, no OpenImageIO start-up cost.
+# Core unit tests link only strata_core (and the bundled files, data only): no GL, no OpenImageIO start-up cost.
 add_executable(strata_core_tests
   core/AmbientOcclusionTest.cpp
   core/DensityTest.cpp
@@ -14,7 +14,7 @@ add_executable(strata_core_tests
   core/TestFields.cpp
 )
 target_include_directories(strata_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_core_tests PRIVATE strata_core GTest::gtest GTest::gtest_main strata_warnings)
+target_link_libraries(strata_core_tests PRIVATE strata_core strata_resources GTest::gtest GTest::gtest_main strata_warnings)
 target_compile_definitions(strata_core_tests PRIVATE
   STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)

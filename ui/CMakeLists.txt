@@ -13,6 +13,8 @@ add_library(strata_ui STATIC
   PillarTopView.cpp
   PillarsDock.cpp
   ProjectDocument.cpp
+  ProjectFileNames.cpp
+  RebuildIndicator.cpp
   RecoveryStore.cpp
   ScreenshotExport.cpp
   SpectrumPlot.cpp
@@ -20,9 +22,11 @@ add_library(strata_ui STATIC
   TextureSlotWidget.cpp
   TexturesDock.cpp
   StudioApp.cpp
+  StudioShortcuts.cpp
   TerrainRebuilder.cpp
   TextureLoader.cpp
   TerrainViewport.cpp
+  WheelGuard.cpp
 )
 target_include_directories(strata_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_ui PUBLIC strata_render strata_image strata_core strata_resources

@@ -42,6 +42,14 @@ DensityDock::DensityDock(ProjectDocument* doc, QWidget* parent)
     memory_->setObjectName(QStringLiteral("gridMemory"));
     gridLayout->addWidget(memory_);
     layout->addWidget(gridBox);
+
+    // How the surface is made from the grid (the seed's figure 11): vertices on edges and normals.
+    auto* meshBox = new QGroupBox(tr("Surface"), body);
+    auto* meshLayout = new QVBoxLayout(meshBox);
+    mesh_ = new ParamPanel(doc, meshBox);
+    mesh_->addAll("mesh.");
+    meshLayout->addWidget(mesh_);
+    layout->addWidget(meshBox);
     layout->addStretch(1);
 
     setScrollingBody(this, body);
@@ -51,6 +59,7 @@ void DensityDock::refresh(const Project& project)
 {
     model_->refresh(project);
     grid_->refresh(project);
+    mesh_->refresh(project);
     const GridSettings& g = project.grid;
     const double mib = gridMemoryBytes(g) / (1024.0 * 1024.0);
     const long long voxels =

@@ -19,6 +19,7 @@ public:
 private:
     ParamPanel* model_;
     ParamPanel* grid_;
+    ParamPanel* mesh_ = nullptr;
     QLabel* memory_;
 };
 

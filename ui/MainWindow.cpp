@@ -6,13 +6,17 @@
 #include "MaterialDock.h"
 #include "OctavesDock.h"
 #include "PillarsDock.h"
+#include "ProjectFileNames.h"
+#include "RebuildIndicator.h"
 #include "RecoveryStore.h"
 #include "ScreenshotExport.h"
+#include "StudioShortcuts.h"
 #include "TerrainRebuilder.h"
 #include "TerrainViewport.h"
 #include "TextureLoader.h"
 #include "TexturesDock.h"
 #include "TriplanarImages.h"
+#include "WheelGuard.h"
 
 #include "ImageFile.h"
 #include "MaterialPresets.h"
@@ -92,6 +96,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
     setObjectName(QStringLiteral("StrataMainWindow"));
     setAcceptDrops(true);
     setDockNestingEnabled(true);
+    qApp->installEventFilter(new WheelGuard(this));
     viewport_ = new TerrainViewport(this);
     setCentralWidget(viewport_);
     rebuilder_ = new TerrainRebuilder(this);
@@ -136,12 +141,18 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
     overlay_->setAttribute(Qt::WA_TransparentForMouseEvents);
     connect(viewport_, &TerrainViewport::frameDrawn, this, [this] { updateOverlay(); });
 
-    connect(rebuilder_, &TerrainRebuilder::started, this, [this] { busy_->setVisible(true); });
+    rebuilding_ = new RebuildIndicator(viewport_);
+    connect(rebuilder_, &TerrainRebuilder::started, this, [this] {
+        busy_->setVisible(true);
+        rebuilding_->setStage(tr("density and mesh"));
+    });
     connect(rebuilder_, &TerrainRebuilder::meshReady, this,
             [this](std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats) {
                 if (glFailure_.isEmpty())
                     meshLabel_->setText(
                         tr("%1  |  computing ambient occlusion...").arg(statistics(*mesh, stats)));
+                triangles_ = mesh->triangleCount(); // the overlay says what the frame shows
+                rebuilding_->setStage(tr("ambient occlusion"));
                 viewport_->setMesh(std::move(mesh));
             });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
@@ -151,9 +162,13 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
         mesherLabel_->setText(mesherName_);
         mesherLabel_->setToolTip(reason);
     });
-    connect(viewport_, &TerrainViewport::gpuMeshStarted, this, [this] { busy_->setVisible(true); });
+    connect(viewport_, &TerrainViewport::gpuMeshStarted, this, [this] {
+        busy_->setVisible(true);
+        rebuilding_->setStage(tr("GPU marching cubes"));
+    });
     connect(viewport_, &TerrainViewport::gpuMeshReady, this, [this](const render::GpuMeshStats& s) {
         busy_->setVisible(false);
+        rebuilding_->setStage(QString());
         ++meshesShown_;
         triangles_ = s.triangles;
         lastRebuild_ = tr("%1 ms").arg(s.lastRebuildMs, 0, 'f', 0);
@@ -270,7 +285,8 @@ void MainWindow::createMenus()
     for (const char* preset : {"cascades", "sphere", "torus", "terrain"}) {
         QAction* a = fresh->addAction(tr("From the %1 preset").arg(QLatin1String(preset)));
         a->setObjectName(QStringLiteral("actionNew_") + QLatin1String(preset));
-        if (QLatin1String(preset) == QLatin1String("cascades")) a->setShortcut(QKeySequence::New);
+        if (QLatin1String(preset) == QLatin1String("cascades"))
+            a->setShortcuts(standardKeysOr(QKeySequence::New, {QKeySequence(Qt::CTRL | Qt::Key_N)}));
         const QString path = QStringLiteral(":/projects/%1.strata.json").arg(QLatin1String(preset));
         connect(a, &QAction::triggered, this, [this, path] {
             if (maybeSave()) newProject(path);
@@ -283,7 +299,8 @@ void MainWindow::createMenus()
             tr("Strata projects (*.json);;Images exported by Strata (*.png *.exr);;All files (*)"));
         if (!p.isEmpty()) openProject(p);
     });
-    open->setShortcut(QKeySequence::Open);
+    open->setObjectName(QStringLiteral("actionOpen"));
+    open->setShortcuts(standardKeysOr(QKeySequence::Open, {QKeySequence(Qt::CTRL | Qt::Key_O)}));
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     recentMenu_->setObjectName(QStringLiteral("menuRecent"));
     connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
@@ -291,13 +308,14 @@ void MainWindow::createMenus()
     file->addSeparator();
     QAction* save = file->addAction(tr("&Save"), this, [this] { this->save(); });
     save->setObjectName(QStringLiteral("actionSave"));
-    save->setShortcut(QKeySequence::Save);
+    save->setShortcuts(standardKeysOr(QKeySequence::Save, {QKeySequence(Qt::CTRL | Qt::Key_S)}));
     QAction* saveAs = file->addAction(tr("Save &As..."), this, [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Save Project As"), lastDirectory(),
-                                                       tr("Strata projects (*.strata.json)"));
+        commitTyping();
+        const QString p = askSavePath();
         if (!p.isEmpty()) this->saveAs(p);
     });
-    saveAs->setShortcut(QKeySequence::SaveAs);
+    saveAs->setObjectName(QStringLiteral("actionSaveAs"));
+    saveAs->setShortcuts(standardKeysOr(QKeySequence::SaveAs, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)}));
     QAction* revert = file->addAction(tr("Re&vert"), this, [this] {
         commitTyping();
         if (!isWritablePath(doc_->path()) || !doc_->isModified()) return;
@@ -316,15 +334,17 @@ void MainWindow::createMenus()
     exportShot->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
-    quit->setShortcut(QKeySequence::Quit);
+    quit->setObjectName(QStringLiteral("actionQuit"));
+    quit->setShortcuts(standardKeysOr(QKeySequence::Quit, {QKeySequence(Qt::CTRL | Qt::Key_Q)}));
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QAction* undo = doc_->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setObjectName(QStringLiteral("actionUndo"));
-    undo->setShortcuts(QKeySequence::Undo);
+    undo->setShortcuts(standardKeysOr(QKeySequence::Undo, {QKeySequence(Qt::CTRL | Qt::Key_Z)}));
     QAction* redo = doc_->undoStack()->createRedoAction(this, tr("&Redo"));
     redo->setObjectName(QStringLiteral("actionRedo"));
-    redo->setShortcuts(QKeySequence::Redo); // Ctrl+Shift+Z and Ctrl+Y
+    redo->setShortcuts(standardKeysOr(QKeySequence::Redo, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z),
+                                                           QKeySequence(Qt::CTRL | Qt::Key_Y)}));
     edit->addAction(undo);
     edit->addAction(redo);
 
@@ -427,7 +447,7 @@ void MainWindow::rebuildRecentMenu()
     recentMenu_->clear();
     const QStringList files = recentFiles();
     for (const QString& f : files) {
-        QAction* a = recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openWithPrompt(f); });
+        QAction* a = recentMenu_->addAction(recentEntryText(f), this, [this, f] { openWithPrompt(f); });
         a->setToolTip(f);
         a->setStatusTip(f);
     }
@@ -460,7 +480,8 @@ void MainWindow::addRecent(const QString& path)
 QString MainWindow::lastDirectory() const
 {
     const QString dir = QSettings().value(QStringLiteral("files/lastDirectory")).toString();
-    return dir.isEmpty() ? QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) : dir;
+    return existingFolder(dir.isEmpty() ? QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)
+                                        : dir);
 }
 
 void MainWindow::restoreSettings()
@@ -565,7 +586,8 @@ bool MainWindow::openProject(const QString& path)
         return false;
     }
     notify(configNotice_); // a broken $OCIO stays reported; the last project's notes go
-    // An image's project is saved as a new project file, not over the image.
+    // An image's project is saved as a new project file, not over the image; it is named after it.
+    untitledName_ = fromImage ? QFileInfo(path).fileName() : QString();
     doc_->reset(*r.project, fromImage ? QString() : path);
     savedCamera_ = project().camera;
     savedMaterialCamera_ = project().materials.camera;
@@ -585,6 +607,7 @@ void MainWindow::newProject(const QString& bundledPath)
 {
     const ProjectLoad r = loadProject(bundledPath);
     if (!r.ok()) return;
+    untitledName_.clear();
     doc_->reset(*r.project, QString());
     savedCamera_ = project().camera;
     savedMaterialCamera_ = project().materials.camera;
@@ -602,20 +625,41 @@ bool MainWindow::save()
 {
     commitTyping();
     if (!isWritablePath(doc_->path())) {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Save Project As"), lastDirectory(),
-                                                       tr("Strata projects (*.strata.json)"));
+        const QString p = askSavePath();
         return !p.isEmpty() && saveAs(p);
     }
     return saveAs(doc_->path());
 }
 
+QString MainWindow::askSavePath()
+{
+    const QString suggested = suggestedSavePath(
+        isWritablePath(doc_->path()) ? QFileInfo(doc_->path()).absolutePath() : lastDirectory(), documentName());
+    if (savePathPrompt_) return withProjectSuffix(savePathPrompt_(suggested));
+    if (!dialogsAllowed()) return QString();
+    return withProjectSuffix(QFileDialog::getSaveFileName(this, tr("Save Project As"), suggested,
+                                                          tr("Strata projects (*.strata.json *.json)")));
+}
+
+QString MainWindow::documentName() const
+{
+    if (!doc_->path().isEmpty()) return QFileInfo(doc_->path()).fileName();
+    return untitledName_.isEmpty() ? tr("Untitled") : untitledName_;
+}
+
 bool MainWindow::saveAs(const QString& path)
 {
-    if (auto error = saveProject(project(), path)) {
+    std::optional<QString> error;
+    if (QFileInfo(path).isDir())
+        error = tr("%1 is a folder: not saved (give the project a file name)").arg(path);
+    else
+        error = saveProject(project(), path);
+    if (error) {
         notify(*error);
         if (dialogsAllowed()) QMessageBox::warning(this, tr("Not saved"), *error);
         return false;
     }
+    untitledName_.clear();
     doc_->markSaved(path);
     addRecent(path);
     if (recoveryLocked_) recovery_->discard();
@@ -629,7 +673,7 @@ bool MainWindow::maybeSave()
 {
     commitTyping();
     if (!doc_->isModified()) return true;
-    const QString name = doc_->path().isEmpty() ? tr("The new project") : QFileInfo(doc_->path()).fileName();
+    const QString name = doc_->path().isEmpty() && untitledName_.isEmpty() ? tr("The new project") : documentName();
     const QString question = tr("%1 has unsaved changes. Save them?").arg(name);
     QMessageBox::StandardButton answer = QMessageBox::Cancel;
     if (savePrompt_)
@@ -757,7 +801,8 @@ void MainWindow::refreshDocks(const Project& before, const Project& after, bool 
     // Each panel refreshes when what it shows changed (a drag changes one thing many times a second);
     // everything after a reset or a refused edit (before == after: every widget shows the project again).
     all = all || before == after;
-    const bool density = all || !(before.density == after.density) || !(before.grid == after.grid);
+    const bool density = all || !(before.density == after.density) || !(before.grid == after.grid) ||
+                         !(before.mesh == after.mesh);
     if (density) {
         density_->refresh(after);
         pillars_->refresh(after);
@@ -784,7 +829,7 @@ void MainWindow::reloadProjectImages()
 
 void MainWindow::updateTitle()
 {
-    const QString name = doc_->path().isEmpty() ? tr("Untitled") : QFileInfo(doc_->path()).fileName();
+    const QString name = documentName();
     setWindowTitle(tr("%1[*] - Strata").arg(name));
     setWindowModified(doc_->isModified());
 }
@@ -855,6 +900,7 @@ QString MainWindow::statistics(const Mesh& mesh, const TerrainBuildStats& stats)
 void MainWindow::onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats)
 {
     busy_->setVisible(rebuilder_->busy());
+    if (!rebuilder_->busy()) rebuilding_->setStage(QString());
     ++meshesShown_;
     triangles_ = mesh->triangleCount();
     lastRebuild_ = tr("%1 ms").arg(stats.totalMs(), 0, 'f', 0);

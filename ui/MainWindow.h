@@ -37,6 +37,7 @@ class LightingDock;
 class MaterialDock;
 class OctavesDock;
 class PillarsDock;
+class RebuildIndicator;
 class RecoveryStore;
 class ScreenshotExport;
 class TerrainRebuilder;
@@ -73,6 +74,7 @@ public:
     PillarsDock* pillarsDock() const { return pillars_; }
     TexturesDock* texturesDock() const { return texturesDock_; }
     LightingDock* lightingDock() const { return lighting_; }
+    RebuildIndicator* rebuildIndicator() const { return rebuilding_; }
     // The statistics text of the status bar (tests read it); the GL failure instead when there is one.
     QString meshStatus() const;
     // The latest warning or note in the status bar (unknown keys, missing textures, colour, images), whole.
@@ -88,6 +90,9 @@ public:
     // Questions the window asks; tests replace them (the defaults show message boxes).
     using SavePrompt = std::function<QMessageBox::StandardButton(const QString& question)>;
     void setSavePrompt(SavePrompt prompt) { savePrompt_ = std::move(prompt); }
+    // Save As: given the suggested path, the path chosen ("" to cancel); the suffix rule applies after.
+    using SavePathPrompt = std::function<QString(const QString& suggested)>;
+    void setSavePathPrompt(SavePathPrompt prompt) { savePathPrompt_ = std::move(prompt); }
     using RecoveryPrompt = std::function<bool(const QString& question)>;
     void setRecoveryPrompt(RecoveryPrompt prompt) { recoveryPrompt_ = std::move(prompt); }
     RecoveryStore* recovery() const { return recovery_.get(); }
@@ -122,6 +127,10 @@ private:
     void updateOverlay();
     static QString presetTitle(const QString& presetName);
     QString lastDirectory() const;
+    // The Save As dialog (or the test's prompt): a path with the project suffix, or "" when cancelled.
+    QString askSavePath();
+    // The project's file name, or what an unsaved one is called ("Untitled", the image it came from).
+    QString documentName() const;
 
     ProjectDocument* doc_ = nullptr;
     std::shared_ptr<RecoveryStore> recovery_;
@@ -151,6 +160,7 @@ private:
     QLabel* mesherLabel_ = nullptr;
     QLabel* overlay_ = nullptr;
     QProgressBar* busy_ = nullptr;
+    RebuildIndicator* rebuilding_ = nullptr;
     QString glFailure_;
     QString textureStatus_;
     QString configNotice_; // a problem with the colour config, reported for as long as the window lives
@@ -160,7 +170,9 @@ private:
     int meshesShown_ = 0;
     CameraSettings savedCamera_; // as the project file has them
     CameraSettings savedMaterialCamera_;
+    QString untitledName_; // an unsaved project opened from an image: the image's file name
     SavePrompt savePrompt_;
+    SavePathPrompt savePathPrompt_;
     RecoveryPrompt recoveryPrompt_;
 };
 

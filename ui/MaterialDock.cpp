@@ -7,6 +7,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QPushButton>
+#include <QStandardItemModel>
 #include <QVBoxLayout>
 
 namespace strata::ui {
@@ -29,11 +30,15 @@ MaterialDock::MaterialDock(ProjectDocument* doc, QWidget* parent)
     paneLayout_ = new QVBoxLayout(paneBox);
     auto* presetRow = new QHBoxLayout;
     auto* presets = new QComboBox(paneBox);
+    presets_ = presets;
     presets->setObjectName(QStringLiteral("materialPreset"));
     for (const MaterialPreset& p : materialPresets()) {
         presets->addItem(QString::fromLatin1(p.name));
         presets->setItemData(presets->count() - 1, QString::fromLatin1(p.description), Qt::ToolTipRole);
     }
+    // Shown while the panes are none of the layouts (edited since one was applied); never applied.
+    presets->addItem(tr("(custom)"));
+    qobject_cast<QStandardItemModel*>(presets->model())->item(presets->count() - 1)->setEnabled(false);
     auto* apply = new QPushButton(tr("Apply Layout"), paneBox);
     apply->setObjectName(QStringLiteral("applyMaterialPreset"));
     presetRow->addWidget(presets, 1);
@@ -88,14 +93,19 @@ void MaterialDock::refresh(const Project& project)
 {
     terrain_->refresh(project);
     view_->refresh(project);
+    {
+        const QSignalBlocker block(presets_);
+        const QString layout = matchingMaterialPreset(project.materials);
+        presets_->setCurrentIndex(layout.isEmpty() ? presets_->count() - 1 : presets_->findText(layout));
+    }
     const auto& panes = project.materials.panes;
     selected_ = std::clamp(selected_, 0, int(panes.size()) - 1);
     {
         const QSignalBlocker block(panes_);
         while (panes_->count() > int(panes.size())) panes_->removeItem(panes_->count() - 1);
         while (panes_->count() < int(panes.size())) panes_->addItem(QString());
-        for (int k = 0; k < int(panes.size()); ++k)
-            panes_->setItemText(k, tr("Pane %1: %2").arg(k + 1).arg(materialPaneLabel(panes[size_t(k)])));
+        const QStringList labels = materialPaneLabels(panes);
+        for (int k = 0; k < int(panes.size()); ++k) panes_->setItemText(k, tr("Pane %1: %2").arg(k + 1).arg(labels[k]));
         panes_->setCurrentIndex(selected_);
     }
     fields_->show(selected_, project);

@@ -32,6 +32,7 @@ private:
     ParamPanel* terrain_;
     ParamPanel* view_;
     QComboBox* panes_;
+    QComboBox* presets_; // the one-click layouts; shows the one the panes are
     ListEditorButtons* buttons_;
     std::unique_ptr<ElementFields> fields_;
     int selected_ = 0;

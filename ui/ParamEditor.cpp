@@ -29,7 +29,7 @@ ParamBinding bindProjectParam(const ProjectParam& p)
     ParamBinding b;
     b.key = toQString(p.key);
     const QString key = b.key;
-    b.label = key.mid(key.lastIndexOf(QLatin1Char('.')) + 1);
+    b.label = readableName(p.key);
     describeFrom(b, p);
     auto get = p.get;
     auto set = p.set;

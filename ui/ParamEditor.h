@@ -90,7 +90,7 @@ ParamBinding bindListField(const FieldDef<Owner>& f, const QString& listKey, int
 {
     ParamBinding b;
     b.key = QStringLiteral("%1[%2].%3").arg(listKey).arg(index).arg(toQString(f.key));
-    b.label = toQString(f.key);
+    b.label = readableName(f.key);
     describeFrom(b, f);
     auto get = f.get;
     auto set = f.set;

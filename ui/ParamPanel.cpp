@@ -3,6 +3,7 @@
 #include <QBoxLayout>
 #include <QFormLayout>
 #include <QLabel>
+#include <QVBoxLayout>
 
 namespace strata::ui {
 
@@ -51,6 +52,23 @@ void ParamPanel::refresh(const Project& project)
     }
 }
 
+void ElementFields::reserveRoom(const ListDef& list)
+{
+    room_ = new QWidget;
+    auto* layout = new QVBoxLayout(room_);
+    layout->setContentsMargins(0, 0, 0, 0);
+    hint_ = new QLabel(QObject::tr("Select an entry to edit it (%1).").arg(toQString(list.description)), room_);
+    hint_->setWordWrap(true);
+    hint_->setAlignment(Qt::AlignCenter);
+    hint_->setEnabled(false);
+    layout->addWidget(hint_);
+    // As tall as the fields will be: measured on a panel of the same rows.
+    ParamPanel measure(doc_);
+    populate_(&measure, 0);
+    room_->setMinimumHeight(measure.sizeHint().height());
+    into_->addWidget(room_);
+}
+
 void ElementFields::show(int index, const Project& project)
 {
     if (index != index_ || (!panel_ && index >= 0)) {
@@ -58,11 +76,12 @@ void ElementFields::show(int index, const Project& project)
         panel_ = nullptr;
         index_ = index;
         if (index >= 0) {
-            panel_ = new ParamPanel(doc_);
+            panel_ = new ParamPanel(doc_, room_);
             populate_(panel_, index);
-            into_->addWidget(panel_);
+            room_->layout()->addWidget(panel_);
         }
     }
+    hint_->setVisible(!panel_);
     if (panel_) panel_->refresh(project);
 }
 

@@ -4,6 +4,7 @@
 
 #include "ParamEditor.h"
 
+#include <QLabel>
 #include <QWidget>
 
 #include <functional>
@@ -50,14 +51,21 @@ public:
             for (const auto& f : table) panel->add(bindListField(f, key, index, of));
         })
     {
+        reserveRoom(list);
     }
     // Shows element `index` (none when negative) of the project's list.
     void show(int index, const Project& project);
 
 private:
+    // The fields' room is kept whether an element is selected or not: revealing them must not move what
+    // is above them (a pillar jumped on its first drag as the top view shrank under the cursor).
+    void reserveRoom(const ListDef& list);
+
     ProjectDocument* doc_;
     QBoxLayout* into_;
     std::function<void(ParamPanel*, int)> populate_;
+    QWidget* room_ = nullptr; // holds the panel, or the hint when nothing is selected
+    QLabel* hint_ = nullptr;
     ParamPanel* panel_ = nullptr;
     int index_ = -1;
 };

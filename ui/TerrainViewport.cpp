@@ -161,6 +161,9 @@ void TerrainViewport::paintGL()
 
 void TerrainViewport::setShading(const Project& project)
 {
+    if (frame_.material == project.material && frame_.triplanar == project.triplanar &&
+        frame_.normals == project.mesh.normals)
+        return;
     frame_.material = project.material;
     frame_.triplanar = project.triplanar;
     frame_.normals = project.mesh.normals;
@@ -223,18 +226,21 @@ void TerrainViewport::setMesh(std::shared_ptr<const Mesh> mesh)
 
 void TerrainViewport::setCamera(const CameraSettings& camera)
 {
+    if (frame_.camera == camera) return;
     frame_.camera = camera;
     update();
 }
 
 void TerrainViewport::setLight(const LightSettings& light)
 {
+    if (frame_.light == light) return;
     frame_.light = light;
     update();
 }
 
 void TerrainViewport::setColour(const ColourSettings& colour)
 {
+    if (colour_ == colour) return;
     colour_ = colour;
     update();
 }
@@ -253,18 +259,23 @@ void TerrainViewport::setColourConfig(std::shared_ptr<const render::ColourConfig
 
 void TerrainViewport::setDebugView(DebugView view)
 {
+    if (frame_.debug == view) return;
     frame_.debug = view;
     update();
 }
 
 void TerrainViewport::setViewMode(ViewMode mode)
 {
+    if (mode_ == mode) return;
     mode_ = mode;
     update();
 }
 
 void TerrainViewport::setMaterials(const MaterialViewSettings& m)
 {
+    if (materialFrame_.panes == m.panes && materialFrame_.camera == m.camera &&
+        materialFrame_.wipe == (m.wipe && m.panes.size() >= 2) && materialFrame_.wipePosition == m.wipePosition)
+        return;
     materialFrame_.panes = m.panes;
     materialFrame_.camera = m.camera;
     materialFrame_.wipe = m.wipe && m.panes.size() >= 2;

@@ -5,7 +5,7 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QLabel>
 #include <QMimeData>
 #include <QPushButton>
@@ -23,32 +23,42 @@ TextureSlotWidget::TextureSlotWidget(const QString& slotName, QWidget* parent)
 {
     setObjectName(QStringLiteral("slot_") + slotName);
     setAcceptDrops(true);
-    auto* layout = new QHBoxLayout(this);
+    // Two rows beside the thumbnail, so the button fits the dock at its default width:
+    // [name  file.png              ]
+    // [colour space v] [missing] [Replace...]
+    auto* layout = new QGridLayout(this);
     layout->setContentsMargins(0, 1, 0, 1);
+    layout->setHorizontalSpacing(6);
+    layout->setVerticalSpacing(2);
     thumbnail_ = new QLabel(this);
     thumbnail_->setFixedSize(40, 40);
     thumbnail_->setFrameShape(QFrame::StyledPanel);
     thumbnail_->setAlignment(Qt::AlignCenter);
-    layout->addWidget(thumbnail_);
-    auto* name = new QLabel(slotName, this);
-    name->setMinimumWidth(64);
-    layout->addWidget(name);
+    layout->addWidget(thumbnail_, 0, 0, 2, 1);
+    auto* name = new QLabel(QStringLiteral("<b>%1</b>").arg(slotName), this);
+    name->setMinimumWidth(52);
+    layout->addWidget(name, 0, 1);
     file_ = new QLabel(this);
     file_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    layout->addWidget(file_, 1);
+    // A long file name must not widen the dock: it is elided to the room there is (whole in the tooltip).
+    file_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    layout->addWidget(file_, 0, 2, 1, 3);
     colourSpace_ = new QComboBox(this);
     colourSpace_->setObjectName(QStringLiteral("colourSpace"));
     colourSpace_->setToolTip(tr("The OCIO colour space the image is read in (Raw: data, not converted)"));
-    layout->addWidget(colourSpace_);
+    colourSpace_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    colourSpace_->setMinimumContentsLength(10);
+    layout->addWidget(colourSpace_, 1, 1, 1, 2);
     connect(colourSpace_, &QComboBox::textActivated, this, &TextureSlotWidget::colourSpaceChosen);
     badge_ = new QLabel(tr("missing"), this);
     badge_->setObjectName(QStringLiteral("missingBadge"));
     badge_->setStyleSheet(
         QStringLiteral("background: #c0392b; color: white; border-radius: 3px; padding: 1px 4px"));
-    layout->addWidget(badge_);
-    locate_ = new QPushButton(tr("Locate..."), this);
+    layout->addWidget(badge_, 1, 3);
+    locate_ = new QPushButton(tr("Choose..."), this);
     locate_->setObjectName(QStringLiteral("locate"));
-    layout->addWidget(locate_);
+    layout->addWidget(locate_, 1, 4);
+    layout->setColumnStretch(2, 1);
     connect(locate_, &QPushButton::clicked, this, [this] {
         const QString start = path_.isEmpty() ? QString() : QFileInfo(path_).absolutePath();
         const QString p = QFileDialog::getOpenFileName(
@@ -77,14 +87,27 @@ void TextureSlotWidget::show(const QString& path, const QString& colourSpace, co
         colourSpace_->setCurrentText(colourSpace);
     }
     path_ = path;
-    file_->setText(path.isEmpty() ? tr("(none)") : QFileInfo(path).fileName());
+    fileName_ = path.isEmpty() ? tr("(none)") : QFileInfo(path).fileName();
+    elideFileName();
     file_->setToolTip(path);
     const bool missing = isMissing();
     badge_->setVisible(missing);
     badge_->setToolTip(missing ? tr("%1 is not there; it renders as a checker").arg(path) : QString());
-    locate_->setVisible(missing || path.isEmpty());
-    locate_->setText(missing ? tr("Locate...") : tr("Choose..."));
+    // Always there: an image can be replaced by a click, not only by a drop.
+    locate_->setText(missing ? tr("Locate...") : path.isEmpty() ? tr("Choose...") : tr("Replace..."));
+    locate_->setToolTip(missing ? tr("Find the missing image") : tr("Pick an image file for this slot"));
     thumbnail_->setPixmap(thumbnail.isNull() || missing ? QPixmap() : QPixmap::fromImage(thumbnail));
+}
+
+void TextureSlotWidget::resizeEvent(QResizeEvent* e)
+{
+    QWidget::resizeEvent(e);
+    elideFileName();
+}
+
+void TextureSlotWidget::elideFileName()
+{
+    file_->setText(file_->fontMetrics().elidedText(fileName_, Qt::ElideMiddle, std::max(40, file_->width())));
 }
 
 bool TextureSlotWidget::hasThumbnail() const

@@ -29,14 +29,18 @@ Q_SIGNALS:
 protected:
     void dragEnterEvent(QDragEnterEvent* e) override;
     void dropEvent(QDropEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
 
 private:
+    void elideFileName();
+
     QLabel* thumbnail_;
     QLabel* file_;
     QLabel* badge_;
     QPushButton* locate_;
     QComboBox* colourSpace_;
     QString path_;
+    QString fileName_; // shown elided in file_
 };
 
 // Whether a dropped file looks like an image the texture loader reads.

@@ -43,6 +43,13 @@ ProjectLoad loadWith(const std::function<void(QJsonObject&)>& edit)
     return parseProject(QJsonDocument(root).toJson(), QStringLiteral("/projects"));
 }
 
+// The warnings that name a texture file not found (not the other warnings a minimal document gets).
+int missingFileWarnings(const ProjectLoad& r)
+{
+    return int(std::count_if(r.warnings.begin(), r.warnings.end(),
+                             [](const Diagnostic& w) { return w.message.contains("file not found"); }));
+}
+
 QJsonObject withDensity(QJsonObject root, const char* key, const QJsonValue& v)
 {
     QJsonObject d = root.value("density").toObject();
@@ -109,6 +116,79 @@ TEST(ProjectFile, TexturePathsAreRelativeToTheProjectFile)
     // Saved elsewhere, the path is rewritten relative to the new file.
     ASSERT_EQ(saveProject(*r.project, dir.filePath("other.json")), std::nullopt);
     EXPECT_TRUE(readAll(dir.filePath("other.json")).contains("\"albedo\": \"a/tex/rock.png\""));
+}
+
+// The bundled project's images are Qt resources: saved anywhere, they must stay ":/..." (they were
+// written "../../../:/textures/rock_albedo.png" and every set reopened as a checker).
+TEST(ProjectFile, BundledTexturePathsSurviveASaveElsewhere)
+{
+    QTemporaryDir dir;
+    QDir(dir.path()).mkpath("some/dir");
+    const ProjectLoad bundled = loadProject(QStringLiteral(":/projects/cascades.strata.json"));
+    ASSERT_TRUE(bundled.ok()) << errorsOf(bundled).toStdString();
+    ASSERT_FALSE(bundled.project->textureSets.empty());
+    const QString path = dir.filePath("some/dir/myrock.strata.json");
+    ASSERT_EQ(saveProject(*bundled.project, path), std::nullopt);
+    EXPECT_FALSE(readAll(path).contains("../")) << readAll(path).toStdString();
+    EXPECT_TRUE(readAll(path).contains("\"albedo\": \":/textures/"));
+    const ProjectLoad reopened = loadProject(path);
+    ASSERT_TRUE(reopened.ok()) << errorsOf(reopened).toStdString();
+    EXPECT_EQ(reopened.project->textureSets, bundled.project->textureSets);
+    EXPECT_EQ(missingFileWarnings(reopened), 0);
+}
+
+// Files that the old writer corrupted load with their bundled images again.
+TEST(ProjectFile, CorruptedBundledPathsOfOlderBuildsAreRepaired)
+{
+    const ProjectLoad r = loadWith([](QJsonObject& root) {
+        root.insert("textureSets", QJsonArray{QJsonObject{
+                                       {"name", "rock"}, {"albedo", "../../../:/textures/rock_albedo.png"}}});
+    });
+    ASSERT_TRUE(r.ok()) << errorsOf(r).toStdString();
+    EXPECT_EQ(r.project->textureSets[0].albedo, ":/textures/rock_albedo.png");
+    EXPECT_EQ(missingFileWarnings(r), 0);
+}
+
+// An image or a project file moved away from its textures still finds them where they were: the file
+// records the folder its relative paths were written from, tried when nothing is beside the file.
+TEST(ProjectFile, AMovedFileFindsItsTexturesFromTheFolderItWasSavedIn)
+{
+    QTemporaryDir dir;
+    QDir(dir.path()).mkpath("work/tex");
+    QDir(dir.path()).mkpath("mailed");
+    writeAll(dir.filePath("work/tex/rock.png"), "not read here");
+    Project p = Project::defaults();
+    p.textureSets.resize(1);
+    applyDefaults(textureSetFields(), p.textureSets[0]);
+    p.textureSets[0].name = "rock";
+    p.textureSets[0].albedo = dir.filePath("work/tex/rock.png");
+    const QString saved = dir.filePath("work/p.strata.json");
+    ASSERT_EQ(saveProject(p, saved), std::nullopt);
+    EXPECT_TRUE(readAll(saved).contains("\"albedo\": \"tex/rock.png\"")) << "stored relative";
+
+    // Beside the file first: a folder moved whole (project and textures) keeps working.
+    QDir(dir.path()).rename("work", "moved");
+    ProjectLoad whole = loadProject(dir.filePath("moved/p.strata.json"));
+    ASSERT_TRUE(whole.ok()) << errorsOf(whole).toStdString();
+    EXPECT_EQ(whole.project->textureSets[0].albedo, dir.filePath("moved/tex/rock.png"));
+
+    // The file alone elsewhere: the folder it was saved in (now "moved" again) is the fallback.
+    ASSERT_EQ(saveProject(*whole.project, dir.filePath("moved/p.strata.json")), std::nullopt);
+    QFile::copy(dir.filePath("moved/p.strata.json"), dir.filePath("mailed/p.strata.json"));
+    ProjectLoad alone = loadProject(dir.filePath("mailed/p.strata.json"));
+    ASSERT_TRUE(alone.ok()) << errorsOf(alone).toStdString();
+    EXPECT_EQ(alone.project->textureSets[0].albedo, dir.filePath("moved/tex/rock.png"));
+    EXPECT_EQ(missingFileWarnings(alone), 0);
+
+    // Found nowhere: the warning names the file where the project now is.
+    QFile::remove(dir.filePath("moved/tex/rock.png"));
+    alone = loadProject(dir.filePath("mailed/p.strata.json"));
+    ASSERT_TRUE(alone.ok());
+    EXPECT_EQ(alone.project->textureSets[0].albedo, dir.filePath("mailed/tex/rock.png"));
+    EXPECT_EQ(missingFileWarnings(alone), 1);
+
+    // The key is the format's own: not an unknown key, and a wrong type is an error by name.
+    EXPECT_FALSE(loadWith([](QJsonObject& root) { root.insert("savedFolder", 3); }).ok());
 }
 
 TEST(ProjectFile, UnknownKeysSurviveASaveAndAreReported)
