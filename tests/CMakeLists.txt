@@ -92,6 +92,16 @@ add_test(NAME gui.Editor
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:strata_editor_tests>)
 set_tests_properties(gui.Editor PROPERTIES TIMEOUT 400
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")
+# The artist's first hour: files and their textures, keys, docks, the viewport's feedback.
+add_executable(strata_first_hour_tests gui/FirstHourTest.cpp)
+target_link_libraries(strata_first_hour_tests PRIVATE strata_ui Qt6::Test)
+target_compile_definitions(strata_first_hour_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  STRATA_BINARY="$<TARGET_FILE:strata>")
+add_dependencies(strata_first_hour_tests strata)
+add_test(NAME gui.FirstHour
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:strata_first_hour_tests>)
+set_tests_properties(gui.FirstHour PROPERTIES TIMEOUT 400
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")
 # The same window on a context too old for the renderers: a clear message, no crash.
 add_test(NAME gui.OpenGLTooOld
   COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:strata_gui_tests> anOldOpenGLIsNamedInsteadOfCrashing)

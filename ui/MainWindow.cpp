@@ -142,10 +142,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
     connect(viewport_, &TerrainViewport::frameDrawn, this, [this] { updateOverlay(); });
 
     rebuilding_ = new RebuildIndicator(viewport_);
-    connect(rebuilder_, &TerrainRebuilder::started, this, [this] {
-        busy_->setVisible(true);
-        rebuilding_->setStage(tr("density and mesh"));
-    });
+    connect(rebuilder_, &TerrainRebuilder::started, this, [this] { busy_->setVisible(true); });
     connect(rebuilder_, &TerrainRebuilder::meshReady, this,
             [this](std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats) {
                 if (glFailure_.isEmpty())
@@ -157,6 +154,9 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
             });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
     connect(viewport_, &TerrainViewport::cpuMeshNeeded, rebuilder_, &TerrainRebuilder::request);
+    // Said at once, not when the worker starts: the note must be up before any frame of the old mesh.
+    connect(viewport_, &TerrainViewport::cpuMeshNeeded, this,
+            [this] { rebuilding_->setStage(tr("density and mesh")); });
     connect(viewport_, &TerrainViewport::mesherChosen, this, [this](bool gpu, const QString& reason) {
         mesherName_ = gpu ? tr("GPU mesher") : tr("CPU mesher");
         mesherLabel_->setText(mesherName_);

@@ -1,0 +1,376 @@
+// The artist's first hour, on the real window: the bundled rock saved elsewhere, exported, moved,
+// autosaved and recovered keeps every texture; Save As names files as File > Open lists them; the keys
+// the README names work; the docks do not jump or change under the wheel; the viewport says when it
+// rebuilds and draws no frame of the stale mesh first.
+
+#include "ExportDialog.h"
+#include "GuiTestSettings.h"
+#include "MainWindow.h"
+#include "ParamEditor.h"
+#include "PillarTopView.h"
+#include "PillarsDock.h"
+#include "ProjectFileNames.h"
+#include "RebuildIndicator.h"
+#include "RecoveryStore.h"
+#include "TerrainViewport.h"
+#include "TextureSlotWidget.h"
+#include "TexturesDock.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QFile>
+#include <QFormLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenu>
+#include <QProcess>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using strata::ui::MainWindow;
+
+namespace {
+
+const QString kBundled = QStringLiteral(":/projects/cascades.strata.json");
+const QString kSphere = QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json");
+
+// Every texture path of the project names a file that is there (bundled or on disk).
+QString missingTextures(const strata::Project& p)
+{
+    QStringList missing;
+    for (const strata::TextureSet& t : p.textureSets)
+        for (const QString& f : {t.albedo, t.normal, t.height})
+            if (!f.isEmpty() && !QFileInfo::exists(f)) missing << f;
+    return missing.join(QStringLiteral(", "));
+}
+
+// The texture loader reported, and nothing is drawn as a checker.
+void expectTexturesLoaded(MainWindow& w)
+{
+    QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000);
+    QVERIFY2(!w.textureStatus().contains(QLatin1String("checker")), qPrintable(w.textureStatus()));
+    const QString missing = missingTextures(w.project());
+    QVERIFY2(missing.isEmpty(), qPrintable(missing));
+}
+
+// A small render of `project` by the CLI, with the project embedded; the grid kept coarse for speed.
+void renderWithCli(const QString& project, const QString& image)
+{
+    QProcess cli;
+    cli.start(QStringLiteral(STRATA_BINARY),
+              {QStringLiteral("render"), project, QStringLiteral("-o"), image, QStringLiteral("--size"),
+               QStringLiteral("48x32"), QStringLiteral("--set"), QStringLiteral("grid.voxelsPerBlock=8")});
+    QVERIFY(cli.waitForFinished(120000));
+    QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+}
+
+} // namespace
+
+class FirstHourTest : public QObject {
+    Q_OBJECT
+    QTemporaryDir settingsDir_;
+
+private Q_SLOTS:
+    void initTestCase() { strata::test::isolateGuiTestSettings(settingsDir_); }
+
+    // The critical one: the bundled project saved in a folder of the artist's own, then reverted.
+    void theBundledProjectSavedElsewhereKeepsItsTextures()
+    {
+        QTemporaryDir dir;
+        QDir(dir.path()).mkpath(QStringLiteral("some/dir"));
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openProject(kBundled));
+        expectTexturesLoaded(w);
+        const QString path = dir.filePath(QStringLiteral("some/dir/myrock.strata.json"));
+        QVERIFY(w.saveAs(path));
+        QFile saved(path);
+        QVERIFY(saved.open(QIODevice::ReadOnly));
+        const QByteArray bytes = saved.readAll();
+        QVERIFY2(!bytes.contains("../"), bytes.constData());
+        QVERIFY(w.openProject(path)); // File > Revert and File > Open take this path
+        expectTexturesLoaded(w);
+    }
+
+    // Exported, the image moved to another folder and reopened: the project it carries finds its files.
+    void anExportedImageMovedElsewhereReopensWithItsTextures()
+    {
+        QTemporaryDir dir;
+        // A project of the artist's own with its textures in a folder beside it.
+        QDir(dir.path()).mkpath(QStringLiteral("rock/textures"));
+        QDir(dir.path()).mkpath(QStringLiteral("shots"));
+        QDir(dir.path()).mkpath(QStringLiteral("mailed"));
+        for (const char* name : {"rock_albedo.png", "rock_normal.png", "rock_height.png"})
+            QVERIFY(QFile::copy(QStringLiteral(STRATA_SOURCE_DIR "/resources/textures/") + QLatin1String(name),
+                                dir.filePath(QStringLiteral("rock/textures/")) + QLatin1String(name)));
+        {
+            MainWindow w;
+            QVERIFY(w.openProject(kBundled));
+            strata::Project p = w.project();
+            for (strata::TextureSet& t : p.textureSets)
+                if (t.name == QLatin1String("rock")) {
+                    t.albedo = dir.filePath(QStringLiteral("rock/textures/rock_albedo.png"));
+                    t.normal = dir.filePath(QStringLiteral("rock/textures/rock_normal.png"));
+                    t.height = dir.filePath(QStringLiteral("rock/textures/rock_height.png"));
+                }
+            w.document()->edit(QStringLiteral("own textures"), [&](strata::Project& q) { q = p; });
+            QVERIFY(w.saveAs(dir.filePath(QStringLiteral("rock/rock.strata.json"))));
+        }
+        for (const char* project : {"rock/rock.strata.json", ":/projects/cascades.strata.json"}) {
+            const QString source = QLatin1String(project).startsWith(QLatin1Char(':'))
+                                       ? QString::fromLatin1(project)
+                                       : dir.filePath(QLatin1String(project));
+            const QString shot = dir.filePath(QStringLiteral("shots/x.png"));
+            renderWithCli(source, shot);
+            const QString moved = dir.filePath(QStringLiteral("mailed/x.png"));
+            QFile::remove(moved);
+            QVERIFY(QFile::rename(shot, moved));
+            MainWindow w;
+            w.show();
+            QVERIFY(w.openProject(moved));
+            expectTexturesLoaded(w);
+            // Titled after the image, and Save As proposes its name.
+            QVERIFY2(w.windowTitle().startsWith(QLatin1String("x.png")), qPrintable(w.windowTitle()));
+            QString suggested;
+            w.setSavePathPrompt([&](const QString& s) {
+                suggested = s;
+                return QString();
+            });
+            QVERIFY(!w.save());
+            QCOMPARE(QFileInfo(suggested).fileName(), QStringLiteral("x.strata.json"));
+        }
+    }
+
+    // The autosave of the bundled project, recovered after a kill, has every texture.
+    void theAutosaveOfTheBundledProjectRecoversWithItsTextures()
+    {
+        QTemporaryDir store;
+        {
+            auto recovery = std::make_shared<strata::ui::RecoveryStore>(store.path());
+            MainWindow w(nullptr, recovery);
+            QVERIFY(w.openProject(kBundled));
+            w.document()->edit(QStringLiteral("shelf"), [](strata::Project& p) { p.density.shelf = 3; });
+            w.autosaveNow();
+            recovery->abandonForTest(); // killed: no clean exit
+        }
+        auto recovery = std::make_shared<strata::ui::RecoveryStore>(store.path());
+        MainWindow next(nullptr, recovery);
+        next.show();
+        next.setRecoveryPrompt([](const QString&) { return true; });
+        QVERIFY(next.offerRecovery());
+        QCOMPARE(next.project().density.shelf, 3.0f);
+        expectTexturesLoaded(next);
+        next.setSavePrompt([](const QString&) { return QMessageBox::Discard; });
+        QVERIFY(next.close());
+    }
+
+    void saveAsAddsTheSuffixAndProposesAFolderThatExists()
+    {
+        QTemporaryDir dir;
+        MainWindow w;
+        QVERIFY(w.openProject(kSphere));
+        QString suggested;
+        w.setSavePathPrompt([&](const QString& s) {
+            suggested = s;
+            return dir.filePath(QStringLiteral("rock2"));
+        });
+        auto* saveAs = w.findChild<QAction*>(QStringLiteral("actionSaveAs"));
+        QVERIFY(saveAs);
+        saveAs->trigger();
+        QVERIFY2(QFileInfo::exists(dir.filePath(QStringLiteral("rock2.strata.json"))),
+                 qPrintable(w.notice()));
+        QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("rock2"))));
+        QCOMPARE(QFileInfo(suggested).fileName(), QStringLiteral("sphere.strata.json"));
+        QVERIFY2(QFileInfo(QFileInfo(suggested).absolutePath()).isDir(), qPrintable(suggested));
+
+        // A folder given as the file name is refused by name, nothing written.
+        QVERIFY(!w.saveAs(dir.path()));
+        QVERIFY2(w.notice().contains(QLatin1String("is a folder")), qPrintable(w.notice()));
+
+        // The rules themselves: an existing .json is kept; a missing folder falls back to one that exists.
+        QCOMPARE(strata::ui::withProjectSuffix(QStringLiteral("/a/rock.json")), QStringLiteral("/a/rock.json"));
+        QCOMPARE(strata::ui::existingFolder(dir.filePath(QStringLiteral("no/such/Documents"))), dir.path());
+        QCOMPARE(strata::ui::suggestedSavePath(dir.filePath(QStringLiteral("gone")), QStringLiteral("Untitled")),
+                 dir.filePath(QStringLiteral("untitled.strata.json")));
+    }
+
+    void openRecentShowsTheFolder()
+    {
+        QTemporaryDir dir;
+        MainWindow w;
+        QVERIFY(w.openProject(kSphere));
+        QVERIFY(w.saveAs(dir.filePath(QStringLiteral("a.strata.json"))));
+        auto* recent = w.findChild<QMenu*>(QStringLiteral("menuRecent"));
+        QVERIFY(recent);
+        Q_EMIT recent->aboutToShow();
+        QVERIFY(!recent->actions().isEmpty());
+        const QString text = recent->actions().first()->text();
+        QVERIFY2(text.contains(QLatin1String("a.strata.json")) && text.contains(QFileInfo(dir.path()).fileName()),
+                 qPrintable(text));
+    }
+
+    // Each key the README's "Using the studio" table names is bound on this platform (plain X11 binds no
+    // Save As key of its own).
+    void everyKeyTheReadmeNamesIsBound()
+    {
+        QFile readme(QStringLiteral(STRATA_SOURCE_DIR "/README.md"));
+        QVERIFY(readme.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(readme.readAll());
+        MainWindow w;
+        const std::pair<const char*, const char*> keys[] = {
+            {"actionOpen", "Ctrl+O"},          {"actionNew_cascades", "Ctrl+N"},
+            {"actionSave", "Ctrl+S"},          {"actionSaveAs", "Ctrl+Shift+S"},
+            {"actionUndo", "Ctrl+Z"},          {"actionRedo", "Ctrl+Shift+Z"},
+            {"actionRedo", "Ctrl+Y"},          {"actionFrameAll", "F"},
+            {"actionTerrainView", "Ctrl+1"},   {"actionMaterialView", "Ctrl+2"},
+            {"actionWipe", "Shift+W"},         {"actionShaded", "Alt+1"},
+            {"actionNormals", "Alt+2"},        {"actionAo", "Alt+3"},
+            {"actionWeights", "Alt+4"},        {"actionAddBookmark", "Ctrl+B"},
+            {"actionExportScreenshot", "Ctrl+Shift+E"}, {"actionQuit", "Ctrl+Q"}};
+        for (const auto& [name, key] : keys) {
+            auto* a = w.findChild<QAction*>(QLatin1String(name));
+            QVERIFY2(a, name);
+            QVERIFY2(a->shortcuts().contains(QKeySequence(QLatin1String(key))),
+                     qPrintable(QStringLiteral("%1 lacks %2").arg(QLatin1String(name), QLatin1String(key))));
+            QVERIFY2(text.contains(QLatin1String(key)), key);
+        }
+    }
+
+    // A density edit: the note over the viewport says so at once, and no frame of the old mesh is drawn
+    // before the new one (each costs seconds on llvmpipe).
+    void aDensityEditSaysItRebuildsAndDrawsNoStaleFrame()
+    {
+        MainWindow w;
+        w.resize(900, 600);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(kSphere));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 60000);
+        QTRY_VERIFY(w.rebuildIndicator()->isHidden());
+        QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000); // its upload is a frame too
+        QTest::qWait(300);
+        {
+            // At rest nothing is drawn again: no redraw loop (the overlay's text must not cause frames).
+            QSignalSpy idle(w.viewport(), &strata::ui::TerrainViewport::frameDrawn);
+            QTest::qWait(1500);
+            QCOMPARE(idle.count(), 0);
+        }
+        QStringList stagesAtFrames;
+        connect(w.viewport(), &strata::ui::TerrainViewport::frameDrawn, this,
+                [&] { stagesAtFrames << w.rebuildIndicator()->stage(); });
+        const int shown = w.meshesShown();
+        w.document()->edit(QStringLiteral("radius"), [](strata::Project& p) { p.density.radius = 0.6f; });
+        QVERIFY(w.rebuildIndicator()->isVisible());
+        QVERIFY2(w.rebuildIndicator()->text().contains(QLatin1String("Rebuilding")),
+                 qPrintable(w.rebuildIndicator()->text()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshesShown() > shown, 60000);
+        QTRY_VERIFY(w.rebuildIndicator()->isHidden());
+        QVERIFY2(!stagesAtFrames.contains(QStringLiteral("density and mesh")),
+                 qPrintable(stagesAtFrames.join(QStringLiteral(" | "))));
+        QVERIFY(!stagesAtFrames.isEmpty()); // the new mesh was drawn
+    }
+
+    // Scrolling a dock with the wheel over an unfocused combo scrolls the dock, never the combo.
+    void theWheelOverAnUnfocusedComboScrollsTheDock()
+    {
+        MainWindow w;
+        w.resize(1200, 500); // short: the Material dock scrolls
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(kBundled));
+        auto* panes = w.findChild<QComboBox*>(QStringLiteral("paneChooser"));
+        QVERIFY(panes);
+        QVERIFY(panes->count() > 1);
+        const int before = panes->currentIndex();
+        QVERIFY(!panes->hasFocus());
+        QScrollArea* area = nullptr;
+        for (QWidget* p = panes->parentWidget(); p && !area; p = p->parentWidget())
+            area = qobject_cast<QScrollArea*>(p);
+        QVERIFY(area);
+        const int scrolled = area->verticalScrollBar()->value();
+        const QPointF at(panes->width() / 2.0, panes->height() / 2.0);
+        QWheelEvent wheel(at, panes->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(panes, &wheel);
+        QCOMPARE(panes->currentIndex(), before);
+        if (area->verticalScrollBar()->maximum() > 0) QVERIFY(area->verticalScrollBar()->value() > scrolled);
+    }
+
+    // Selecting a pillar must not move the top view under the cursor (the fields' room is reserved).
+    void selectingAPillarDoesNotMoveTheTopView()
+    {
+        MainWindow w;
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(kBundled));
+        w.pillarsDock()->raise();
+        auto* view = w.pillarsDock()->findChild<strata::ui::PillarTopView*>();
+        QVERIFY(view);
+        QTest::qWait(50);
+        const QRect before = view->geometry();
+        view->setSelected(0);
+        QApplication::processEvents();
+        QTest::qWait(50);
+        QCOMPARE(view->geometry(), before);
+    }
+
+    // Parameter rows read as words, with the key in the tooltip; mesh settings are in the docks.
+    void parameterLabelsAreReadableAndTheSurfaceSettingsAreThere()
+    {
+        MainWindow w;
+        QVERIFY(w.openProject(kBundled));
+        auto* helix = w.findChild<strata::ui::ParamEditor*>(QStringLiteral("density.helixRatio"));
+        QVERIFY(helix);
+        auto* form = qobject_cast<QFormLayout*>(helix->parentWidget()->layout());
+        QVERIFY(form);
+        auto* label = qobject_cast<QLabel*>(form->labelForField(helix));
+        QVERIFY(label);
+        QCOMPARE(label->text(), QStringLiteral("Helix ratio"));
+        QVERIFY(helix->toolTip().contains(QLatin1String("density.helixRatio")));
+        for (const char* key : {"mesh.interpolation", "mesh.normals", "ao.strength"})
+            QVERIFY2(w.findChild<strata::ui::ParamEditor*>(QLatin1String(key)), key);
+    }
+
+    // A slot with an image can be replaced with a click; the button fits the dock at its default width.
+    void aTextureSlotWithAnImageOffersReplace()
+    {
+        MainWindow w;
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(kBundled));
+        w.texturesDock()->raise();
+        QTest::qWait(50);
+        const auto slotWidgets = w.texturesDock()->findChildren<strata::ui::TextureSlotWidget*>();
+        QVERIFY(!slotWidgets.isEmpty());
+        auto* button = slotWidgets.first()->findChild<QPushButton*>(QStringLiteral("locate"));
+        QVERIFY(button);
+        QVERIFY(button->isVisible());
+        QCOMPARE(button->text(), QStringLiteral("Replace..."));
+        QVERIFY(button->geometry().right() < slotWidgets.first()->width());
+    }
+
+    // The layout chooser follows a layout applied from the View menu.
+    void theLayoutChooserFollowsTheViewMenu()
+    {
+        MainWindow w;
+        QVERIFY(w.openProject(kBundled));
+        auto* chooser = w.findChild<QComboBox*>(QStringLiteral("materialPreset"));
+        QVERIFY(chooser);
+        QCOMPARE(chooser->currentText(), QStringLiteral("techniques"));
+        auto* figure8 = w.findChild<QAction*>(QStringLiteral("actionMaterialPreset_figure8"));
+        QVERIFY(figure8);
+        figure8->trigger();
+        QCOMPARE(chooser->currentText(), QStringLiteral("figure8"));
+        w.document()->edit(QStringLiteral("h"), [](strata::Project& p) { p.materials.panes[0].heightFactor = 0.2f; });
+        QCOMPARE(chooser->currentText(), QStringLiteral("(custom)"));
+    }
+};
+
+QTEST_MAIN(FirstHourTest)
+#include "FirstHourTest.moc"
