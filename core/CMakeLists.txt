@@ -18,6 +18,7 @@ add_library(strata_core STATIC
   ShapeMesh.cpp
   ProjectReader.cpp
   ProjectWriter.cpp
+  RegularFile.cpp
   StoredPath.cpp
   ScalarField.cpp
   TerrainBuilder.cpp

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <utility>
 
 namespace strata {
@@ -72,6 +73,7 @@ struct alignas(64) BlockWork {
     uint32_t firstVertex = 0; // global numbers [firstVertex, firstVertex + owned) are this block's
     uint32_t owned = 0;
     size_t firstIndex = 0;
+    bool nonFinite = false; // a vertex met a sample that is NaN or infinite
 };
 
 struct FieldView {
@@ -125,6 +127,7 @@ uint32_t makeVertex(const FieldView& f, BlockWork& b, const glm::ivec3& p, int a
     const size_t i1 = i0 + f.stride[size_t(axis)];
     const float f0 = f.v[i0], f1 = f.v[i1];
     const float t = f.midpoint ? 0.5f : f0 / (f0 - f1); // signs differ, so f0 != f1
+    b.nonFinite = b.nonFinite || !std::isfinite(t);      // an infinite sample: the vertex is undefined
     glm::vec3 offset(0.0f);
     offset[axis] = t;
     glm::ivec3 q = p;
@@ -132,7 +135,8 @@ uint32_t makeVertex(const FieldView& f, BlockWork& b, const glm::ivec3& p, int a
     b.positions.push_back(f.origin + f.spacing * (glm::vec3(p) + offset));
     const glm::vec3 g = glm::mix(f.gradient(p.x, p.y, p.z), f.gradient(q.x, q.y, q.z), t);
     const float len2 = glm::dot(g, g);
-    b.normals.push_back(len2 > 0.0f ? g * (-1.0f / std::sqrt(len2)) : glm::vec3(0.0f, 1.0f, 0.0f));
+    b.normals.push_back(len2 > 0.0f && std::isfinite(len2) ? g * (-1.0f / std::sqrt(len2))
+                                                           : glm::vec3(0.0f, 1.0f, 0.0f));
     const uint32_t local = uint32_t(b.positions.size() - 1);
 
     // Ownership: the block holding the edge's lower end point owns it. Only the two axes across the
@@ -185,6 +189,7 @@ void scanRows(const FieldView& f, const glm::ivec3& c0, const glm::ivec3& n, std
 
 void resetBlock(BlockWork& b)
 {
+    b.nonFinite = false;
     b.positions.clear();
     b.normals.clear();
     b.indices.clear();
@@ -357,6 +362,35 @@ size_t weld(const FieldView& f, std::vector<BlockWork>& blocks, glm::ivec3 nb, i
     return activeBlocks;
 }
 
+// Removes the triangles with a vertex that is not finite (made from an infinite or NaN sample) and those
+// vertices, renumbering the rest; returns how many triangles went. Rare (validation rules out the
+// parameters that make such samples), so it runs only when a block saw one.
+size_t dropNonFiniteTriangles(Mesh& m)
+{
+    auto finite = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+    std::vector<uint32_t> renumber(m.positions.size(), UINT32_MAX);
+    uint32_t kept = 0;
+    for (size_t v = 0; v < m.positions.size(); ++v)
+        if (finite(m.positions[v])) {
+            m.positions[kept] = m.positions[v];
+            m.normals[kept] = m.normals[v];
+            renumber[v] = kept++;
+        }
+    m.positions.resize(kept);
+    m.normals.resize(kept);
+    size_t out = 0;
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const uint32_t a = renumber[m.indices[t]], b = renumber[m.indices[t + 1]], c = renumber[m.indices[t + 2]];
+        if (a == UINT32_MAX || b == UINT32_MAX || c == UINT32_MAX) continue;
+        m.indices[out++] = a;
+        m.indices[out++] = b;
+        m.indices[out++] = c;
+    }
+    const size_t dropped = (m.indices.size() - out) / 3;
+    m.indices.resize(out);
+    return dropped;
+}
+
 } // namespace
 
 struct MarchingCubesMesher::Scratch {
@@ -413,6 +447,8 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
     }
 
     stats.activeBlocks = weld(f, blocks, nb, bc, options.threads, out);
+    if (std::any_of(blocks.begin(), blocks.end(), [](const BlockWork& b) { return b.nonFinite; }))
+        stats.droppedTriangles = dropNonFiniteTriangles(out);
     return stats;
 }
 

@@ -30,6 +30,9 @@ struct MeshOptions {
 struct MeshStats {
     size_t blocks = 0;
     size_t activeBlocks = 0; // blocks that produced triangles
+    // Triangles left out because a vertex came from a NaN or infinite sample: the mesh never holds a
+    // non-finite vertex (an OBJ with NaN in it breaks every tool that reads it).
+    size_t droppedTriangles = 0;
 };
 
 class MarchingCubesMesher {

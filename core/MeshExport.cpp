@@ -1,7 +1,7 @@
 #include "MeshExport.h"
 
 #include <QFileInfo>
-#include <QSaveFile>
+#include "RegularFile.h"
 
 #include <bit>
 #include <cstring>
@@ -91,12 +91,7 @@ std::optional<QString> writeMesh(const Mesh& mesh, const QString& path)
         return QStringLiteral("%1: unknown mesh format '.%2' (use .obj or .ply)")
             .arg(path, QFileInfo(path).suffix());
     const QByteArray bytes = *format == MeshFormat::Obj ? objBytes(mesh) : plyBytes(mesh);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
-    if (file.write(bytes) != bytes.size() || !file.commit())
-        return QStringLiteral("%1: write failed: %2").arg(path, file.errorString());
-    return std::nullopt;
+    return writeFileAtomically(path, bytes);
 }
 
 } // namespace strata

@@ -77,7 +77,7 @@ std::span<const ProjectParam> projectParams()
                     "density formula: sphere, torus, cascades (GPU Gems 3 ch. 1) or terrain"),
         STRATA_INT(P, "density.seed", density.seed, 1, 0, 2147483647, 0, 9999, kAll,
                    "seed of the four noise volumes"),
-        STRATA_FLOAT(P, "density.epsilon", density.epsilon, 1e-6, 0, 0.1, 0, 0.01, 1e-6, kAll,
+        STRATA_FLOAT(P, "density.epsilon", density.epsilon, 1e-6, 1e-9, 0.1, 1e-9, 0.01, 1e-6, kAll,
                      "added to every distance so no sample is infinite or NaN"),
         STRATA_VEC3(P, "density.centre", density.centre, 0, 0, 0, -100, 100, 0.01, kSphere | kTorus,
                     "centre of the sphere or torus (world units)"),

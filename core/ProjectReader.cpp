@@ -3,6 +3,7 @@
 #include "JsonPath.h"
 #include "ParamTable.h"
 #include "ProjectFile.h"
+#include "RegularFile.h"
 
 #include <QDir>
 #include <QFile>
@@ -408,20 +409,15 @@ ProjectLoad parseProject(const QByteArray& bytes, const QString& baseDir)
 
 ProjectLoad loadProject(const QString& path, const QStringList& overrides)
 {
-    QFile file(path);
     ProjectLoad r;
-    if (!file.open(QIODevice::ReadOnly)) {
-        r.errors.push_back({QString(), QStringLiteral("cannot open: %1").arg(file.errorString())});
+    QString error;
+    // Only a regular file, and no more of it than a project may hold (/dev/zero, a FIFO: refused at once).
+    const auto bytes = readRegularFile(path, kMaxProjectFileBytes, error);
+    if (!bytes) {
+        r.errors.push_back({QString(), error});
         return r;
     }
-    if (file.size() > kMaxProjectFileBytes) {
-        r.errors.push_back(
-            {QString(), QStringLiteral("%1 MiB is too large for a project file (at most %2 MiB)")
-                            .arg(double(file.size()) / (1024.0 * 1024), 0, 'f', 1)
-                            .arg(kMaxProjectFileBytes / (1024 * 1024))});
-        return r;
-    }
-    return parseWithOverrides(file.readAll(), QFileInfo(path).absolutePath(), overrides);
+    return parseWithOverrides(*bytes, QFileInfo(path).absolutePath(), overrides);
 }
 
 } // namespace strata

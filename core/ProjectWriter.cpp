@@ -3,17 +3,18 @@
 #include "JsonPath.h"
 #include "ParamTable.h"
 #include "ProjectFile.h"
+#include "RegularFile.h"
 
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <unistd.h>
 
 namespace strata {
 namespace {
@@ -119,22 +120,33 @@ std::optional<QString> saveProject(const Project& p, const QString& path)
         return QStringLiteral("%1: not saved, the project is invalid: %2")
             .arg(path, problems.join(QStringLiteral("; ")));
     }
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
-    if (file.write(bytes) != bytes.size()) {
-        file.cancelWriting();
-        return QStringLiteral("%1: write failed: %2").arg(path, file.errorString());
-    }
-    if (QFileInfo::exists(path)) {
-        const QString backup = path + QStringLiteral(".bak");
-        QFile::remove(backup);
-        if (!QFile::copy(path, backup)) {
-            file.cancelWriting();
-            return QStringLiteral("%1: not saved: cannot keep the previous version as %2").arg(path, backup);
-        }
-    }
-    if (!file.commit()) return QStringLiteral("%1: write failed: %2").arg(path, file.errorString());
+    // One size rule for reading, embedding and saving: what is written here must load again.
+    if (bytes.size() > kMaxProjectFileBytes)
+        return QStringLiteral("%1: not saved: the project would be %2 MiB, more than the %3 MiB a project file "
+                              "may hold")
+            .arg(path)
+            .arg(double(bytes.size()) / (1024.0 * 1024.0), 0, 'f', 1)
+            .arg(kMaxProjectFileBytes / (1024 * 1024));
+    // The previous file becomes NAME.bak just before the new one replaces it: linked (or copied) to a
+    // temporary name and renamed over the old backup, so the project file and the .bak are each always
+    // whole, whenever the process dies.
+    auto keepBackup = [](const QString& target) -> std::optional<QString> {
+        if (!QFileInfo(target).isFile()) return std::nullopt;
+        const QString backup = target + QStringLiteral(".bak");
+        if (auto refused = checkReplaceable(backup)) return QStringLiteral("not saved: %1").arg(*refused);
+        QString error;
+        const QString staged = createTemporaryBeside(backup, error);
+        if (staged.isEmpty()) return QStringLiteral("%1: not saved: %2").arg(target, error);
+        QFile::remove(staged);
+        const bool linked = ::link(QFile::encodeName(target).constData(), QFile::encodeName(staged).constData()) == 0 ||
+                               QFile::copy(target, staged);
+        if (!linked)
+            return QStringLiteral("%1: not saved: cannot keep the previous version as %2 (%3)")
+                .arg(target, backup, writeFailureReason(backup, QFileInfo(target).size(), QStringLiteral("copy failed")));
+        if (auto e = replaceWith(staged, backup)) return QStringLiteral("not saved: %1").arg(*e);
+        return std::nullopt;
+    };
+    if (auto e = writeFileAtomically(path, bytes, keepBackup)) return e;
     return std::nullopt;
 }
 

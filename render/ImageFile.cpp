@@ -1,5 +1,8 @@
 #include "ImageFile.h"
 
+#include "ProjectFile.h"
+#include "RegularFile.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -8,6 +11,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <set>
+#include <vector>
 
 namespace strata::render {
 namespace {
@@ -15,6 +19,24 @@ namespace {
 QString qs(const std::string& s)
 {
     return QString::fromStdString(s);
+}
+
+// Why the image just written at `path` does not decode whole at width x height, or nullopt.
+std::optional<QString> readBackError(const QString& path, int width, int height)
+{
+    OIIO::ImageSpec config;
+    config.attribute("oiio:try_all_readers", 0);
+    auto in = OIIO::ImageInput::open(path.toStdString(), &config);
+    if (!in) return QStringLiteral("the written file does not read back: %1").arg(qs(OIIO::geterror()));
+    if (in->spec().width != width || in->spec().height != height)
+        return QStringLiteral("the written file reads back as %1 x %2").arg(in->spec().width).arg(in->spec().height);
+    std::vector<unsigned char> pixels(size_t(width) * size_t(height) * size_t(in->spec().nchannels));
+    const bool ok = in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::UINT8, pixels.data());
+    const std::string late = in->geterror();
+    in->close();
+    if (!ok || !late.empty())
+        return QStringLiteral("the written file is truncated (%1)").arg(late.empty() ? QStringLiteral("read failed") : qs(late));
+    return std::nullopt;
 }
 
 } // namespace
@@ -58,32 +80,32 @@ std::optional<QString> writeImage(const QString& path, const RenderedImage& imag
         spec.attribute(kProjectMetadataKey, std::string(projectJson.constData(), size_t(projectJson.size())));
     if (*format == QLatin1String("jpg")) spec.attribute("Compression", "jpeg:92");
 
-    // Write next to the target under a temporary name with the same extension, then rename: a failed or
-    // interrupted export never leaves a half file where the image should be.
-    const QFileInfo info(path);
-    const QString temporary = info.absoluteDir().filePath(
-        QStringLiteral(".%1.strata-partial.%2").arg(info.completeBaseName(), info.suffix()));
-    auto out = OIIO::ImageOutput::create(temporary.toStdString());
-    if (!out) return QStringLiteral("%1: %2").arg(path, qs(OIIO::geterror()));
-    if (!out->open(temporary.toStdString(), spec)) {
-        const QString e = qs(out->geterror());
+    // Write next to the target under a unique temporary name with the same extension (OIIO picks its
+    // writer by it), check it reads back whole, then rename: a failed, interrupted or concurrent export
+    // never leaves a half file where the image should be, and anything but a regular file is not replaced.
+    if (auto refused = checkReplaceable(path)) return refused;
+    const QString target = replacementTarget(path);
+    QString tempError;
+    const QString temporary = createTemporaryBeside(target, tempError);
+    if (temporary.isEmpty()) return tempError;
+    auto fail = [&](const QString& what, const QString& why) -> std::optional<QString> {
         QFile::remove(temporary);
-        return QStringLiteral("%1: cannot write: %2").arg(path, e);
-    }
+        const double bytes = double(image.width) * image.height * 4 * (depth / 8.0);
+        return QStringLiteral("%1: %2: %3").arg(path, what, writeFailureReason(temporary, qint64(bytes), why));
+    };
+    auto out = OIIO::ImageOutput::create(temporary.toStdString());
+    if (!out) return fail(QStringLiteral("cannot write"), qs(OIIO::geterror()));
+    if (!out->open(temporary.toStdString(), spec)) return fail(QStringLiteral("cannot write"), qs(out->geterror()));
     const bool ok = exr ? out->write_image(OIIO::TypeDesc::HALF, image.sceneLinear.data())
                         : out->write_image(OIIO::TypeDesc::UINT16, image.display.data());
     const QString e = ok ? QString() : qs(out->geterror());
     const bool closed = out->close();
-    if (!ok || !closed) {
-        QFile::remove(temporary);
-        return QStringLiteral("%1: write failed: %2").arg(path, e.isEmpty() ? qs(out->geterror()) : e);
-    }
-    QFile::remove(path);
-    if (!QFile::rename(temporary, path)) {
-        QFile::remove(temporary);
-        return QStringLiteral("%1: cannot move the finished image into place").arg(path);
-    }
-    return std::nullopt;
+    if (!ok || !closed) return fail(QStringLiteral("write failed"), e.isEmpty() ? qs(out->geterror()) : e);
+    // Encoders do not all report a short write (a full disk gave a truncated PNG and success): the file
+    // is decoded again, whole, before it may replace anything.
+    if (auto broken = readBackError(temporary, image.width, image.height))
+        return fail(QStringLiteral("write failed"), *broken);
+    return replaceWith(temporary, target);
 }
 
 std::optional<QByteArray> readProjectFromImage(const QString& path, QString& error)
@@ -91,6 +113,10 @@ std::optional<QByteArray> readProjectFromImage(const QString& path, QString& err
     const auto format = imageFormatForPath(path);
     if (!format || (*format != QLatin1String("png") && *format != QLatin1String("exr"))) {
         error = QStringLiteral("%1: only PNG and EXR images carry a Strata project").arg(path);
+        return std::nullopt;
+    }
+    if (auto notRegular = checkRegularFile(path)) {
+        error = QStringLiteral("%1: %2").arg(path, *notRegular);
         return std::nullopt;
     }
     // Only the header is read, with the reader the extension names (no guessing among all formats).
@@ -103,6 +129,14 @@ std::optional<QByteArray> readProjectFromImage(const QString& path, QString& err
     }
     const std::string json = in->spec().get_string_attribute(kProjectMetadataKey);
     in->close();
+    // The rule for project files holds for the project an image carries.
+    if (qint64(json.size()) > kMaxProjectFileBytes) {
+        error = QStringLiteral("%1: the project it carries is %2 MiB, more than the %3 MiB a project may hold")
+                    .arg(path)
+                    .arg(double(json.size()) / (1024.0 * 1024.0), 0, 'f', 1)
+                    .arg(kMaxProjectFileBytes / (1024 * 1024));
+        return std::nullopt;
+    }
     if (json.empty()) {
         error = QStringLiteral("%1: this image carries no Strata project (only images exported by Strata do)")
                     .arg(path);

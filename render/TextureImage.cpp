@@ -4,6 +4,11 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <string_view>
+
+#include "RegularFile.h"
+
 #include <QFile>
 #include <QFileInfo>
 
@@ -43,6 +48,12 @@ bool toSceneLinear(TextureImage& image, const QString& colourSpace, const Colour
 
 } // namespace
 
+bool isAllowedTextureFormat(const char* oiioFormatName)
+{
+    static const std::string_view allowed[] = {"png", "jpeg", "tiff", "openexr", "targa"};
+    return std::find(std::begin(allowed), std::end(allowed), std::string_view(oiioFormatName)) != std::end(allowed);
+}
+
 bool isAllowedTextureFile(const QString& path)
 {
     static const QStringList allowed = {"png", "jpg", "jpeg", "tif", "tiff", "exr", "tga"};
@@ -63,23 +74,31 @@ std::shared_ptr<const TextureImage> loadTexture(const QString& path, const QStri
             error = QStringLiteral("%1: file not found").arg(path);
             return nullptr;
         }
+        // Every texture is read into memory first, from a regular file only and no larger than a decoded
+        // texture may be: a FIFO or /dev/zero behind the name is refused here, never handed to OIIO's
+        // format probe (where it hung). Bundled textures (":/textures/...") come the same way.
+        QString readError;
+        const auto fileBytes = readRegularFile(path, qint64(limits.maxDecodedBytes), readError);
+        if (!fileBytes) {
+            error = QStringLiteral("%1: %2").arg(path, readError);
+            return nullptr;
+        }
         // The reader the extension names, and no other: a file is never handed to every plugin in turn.
         OIIO::ImageSpec config;
         config.attribute("oiio:try_all_readers", 0);
-        // Textures embedded in the binary (":/textures/...") are read from memory.
-        QByteArray embedded;
-        std::unique_ptr<OIIO::Filesystem::IOMemReader> memory;
-        if (path.startsWith(QLatin1String(":/"))) {
-            QFile f(path);
-            if (f.open(QIODevice::ReadOnly)) embedded = f.readAll();
-            memory = std::make_unique<OIIO::Filesystem::IOMemReader>(embedded.constData(),
-                                                                     size_t(embedded.size()));
-            void* proxy = memory.get();
-            config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-        }
-        auto in = OIIO::ImageInput::open(path.toStdString(), &config, memory.get());
+        OIIO::Filesystem::IOMemReader memory(fileBytes->constData(), size_t(fileBytes->size()));
+        void* proxy = &memory;
+        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+        auto in = OIIO::ImageInput::open(path.toStdString(), &config, &memory);
         if (!in) {
             error = QStringLiteral("%1: cannot read: %2").arg(path, qs(OIIO::geterror()));
+            return nullptr;
+        }
+        // What the file is, not what it is called: a BMP, GIF or WebP renamed *.png is refused.
+        if (!isAllowedTextureFormat(in->format_name())) {
+            error = QStringLiteral("%1: the file is %2 data, not a texture format Strata reads (PNG, JPEG, TIFF, "
+                                   "EXR, TGA), whatever its name says")
+                        .arg(path, QString::fromLatin1(in->format_name()));
             return nullptr;
         }
         const OIIO::ImageSpec& spec = in->spec();

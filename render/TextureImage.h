@@ -31,8 +31,10 @@ struct TextureLimits {
     double maxDecodedBytes = 1024.0 * 1024 * 1024; // as floats in memory
 };
 
-// The formats read: png, jpg/jpeg, tif/tiff, exr, tga.
+// The formats read: png, jpg/jpeg, tif/tiff, exr, tga (by the file name, before it is opened).
 bool isAllowedTextureFile(const QString& path);
+// The same by the format OpenImageIO detected in the data ("png", "jpeg", "tiff", "openexr", "targa").
+bool isAllowedTextureFormat(const char* oiioFormatName);
 
 // nullptr with `error` set (naming the file and the reason) when the file cannot be used.
 std::shared_ptr<const TextureImage> loadTexture(const QString& path, const QString& colourSpace,

@@ -8,6 +8,9 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <bit>
 
 namespace strata {
@@ -83,6 +86,26 @@ TEST(MarchingCubesMesher, SphereIsAClosedManifoldOnTheSurface)
                         c = m.positions[m.indices[i * 3 + 2]];
         ASSERT_GT(glm::dot(glm::cross(b - a, c - a), a), 0.0f) << "triangle " << i << " is wound inward";
     }
+}
+
+// A field with infinite and NaN samples (density.epsilon = 0 made them at pillar centres): no vertex of
+// the mesh is non-finite; the triangles that needed one are dropped and counted.
+TEST(MarchingCubesMesher, NonFiniteSamplesNeverBecomeVertices)
+{
+    ScalarField f = sphere(32);
+    const size_t centre = f.index(16, 16, 16);
+    const size_t onSurface = f.index(16, 16, 16 + 11); // near the radius: an edge there crosses zero
+    for (size_t i : {centre, onSurface, onSurface + 1}) f.values[i] = std::numeric_limits<float>::infinity();
+    f.values[f.index(16, 16 + 11, 16)] = std::numeric_limits<float>::quiet_NaN();
+    MarchingCubesMesher mesher;
+    Mesh m;
+    const MeshStats stats = mesher.meshInto(f, {1, 16}, m);
+    ASSERT_GT(m.triangleCount(), 100u);
+    for (const glm::vec3& p : m.positions)
+        ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+    for (const glm::vec3& n : m.normals) ASSERT_TRUE(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z));
+    for (uint32_t i : m.indices) ASSERT_LT(i, m.vertexCount());
+    EXPECT_GT(stats.droppedTriangles, 0u);
 }
 
 TEST(MarchingCubesMesher, MidpointInterpolationPutsVerticesHalfwayAlongEdges)
