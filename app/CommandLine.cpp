@@ -8,6 +8,7 @@
 #include "MaterialPresets.h"
 #include "MeshExport.h"
 #include "MesherChoice.h"
+#include "RegularFile.h"
 #include "OffscreenRender.h"
 #include "ParamReference.h"
 #include "ProjectFile.h"
@@ -190,6 +191,10 @@ int mesh(const Options& o)
         return usage(QStringLiteral("mesh: --mesher %1: mesh export runs on the CPU mesher (only render "
                                     "takes --mesher)")
                          .arg(o.mesher));
+    if (auto refused = checkReplaceable(o.output)) { // before the meshing, not after it
+        err() << "strata: " << *refused << "\n";
+        return kExitInvalid;
+    }
     Mesh m;
     TerrainBuildStats s;
     if (!loadAndMesh(o, m, s)) return kExitInvalid;
@@ -276,6 +281,12 @@ int renderCommand(const Options& o)
     if (!render::imageFormatForPath(o.output))
         return usage(
             QStringLiteral("render: %1: unknown image format (use .png, .jpg, .tif or .exr)").arg(o.output));
+    // Every option before any work: a bit depth the format lacks, or an output that is a device, must not
+    // wait for a 4096^2 render to be refused.
+    if (auto problem = render::imageWriteProblem(o.output, {o.bitDepth})) {
+        err() << "strata: " << *problem << "\n";
+        return kExitInvalid;
+    }
     QString error;
     const auto size = parseSize(o.size, error);
     if (!size) return usage(error);

@@ -51,16 +51,14 @@ std::optional<QString> imageFormatForPath(const QString& path)
     return std::nullopt;
 }
 
-std::optional<QString> writeImage(const QString& path, const RenderedImage& image,
-                                  const ImageWriteOptions& options, const QByteArray& projectJson)
+std::optional<QString> imageWriteProblem(const QString& path, const ImageWriteOptions& options)
 {
     const auto format = imageFormatForPath(path);
     if (!format)
         return QStringLiteral("%1: unknown image format '.%2' (use .png, .jpg, .tif or .exr)")
             .arg(path, QFileInfo(path).suffix());
     const bool exr = *format == QLatin1String("exr");
-    int depth = options.bitDepth;
-    if (depth == 0) depth = exr ? 16 : 8;
+    const int depth = options.bitDepth == 0 ? (exr ? 16 : 8) : options.bitDepth;
     const std::set<int> allowed =
         exr ? std::set<int>{16, 32}
             : (*format == QLatin1String("jpg") ? std::set<int>{8} : std::set<int>{8, 16});
@@ -70,20 +68,30 @@ std::optional<QString> writeImage(const QString& path, const RenderedImage& imag
             .arg(path)
             .arg(depth)
             .arg(*format);
+    if (auto refused = checkReplaceable(path)) return refused;
+    return std::nullopt;
+}
+
+std::optional<QString> writeImage(const QString& path, const RenderedImage& image,
+                                  const ImageWriteOptions& options, const QByteArray& projectJson)
+{
+    if (auto problem = imageWriteProblem(path, options)) return problem;
+    const QString format = *imageFormatForPath(path);
+    const bool exr = format == QLatin1String("exr");
+    const int depth = options.bitDepth == 0 ? (exr ? 16 : 8) : options.bitDepth;
 
     OIIO::TypeDesc fileType = exr ? (depth == 32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF)
                                   : (depth == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
     OIIO::ImageSpec spec(image.width, image.height, 4, fileType);
     spec.attribute("Software", "Strata");
     if (!exr) spec.attribute("oiio:ColorSpace", "sRGB");
-    if (exr || *format == QLatin1String("png"))
+    if (exr || format == QLatin1String("png"))
         spec.attribute(kProjectMetadataKey, std::string(projectJson.constData(), size_t(projectJson.size())));
-    if (*format == QLatin1String("jpg")) spec.attribute("Compression", "jpeg:92");
+    if (format == QLatin1String("jpg")) spec.attribute("Compression", "jpeg:92");
 
     // Write next to the target under a unique temporary name with the same extension (OIIO picks its
     // writer by it), check it reads back whole, then rename: a failed, interrupted or concurrent export
     // never leaves a half file where the image should be, and anything but a regular file is not replaced.
-    if (auto refused = checkReplaceable(path)) return refused;
     const QString target = replacementTarget(path);
     QString tempError;
     const QString temporary = createTemporaryBeside(target, tempError);

@@ -23,6 +23,10 @@ struct ImageWriteOptions {
 // "png", "jpg", "tif", "exr" from the file name; nullopt for anything else.
 std::optional<QString> imageFormatForPath(const QString& path);
 
+// Why `path` cannot be written with `options` (unknown format, a bit depth the format lacks, a target
+// that is not a regular file), or nullopt: checked before any work, so a bad option fails at once.
+std::optional<QString> imageWriteProblem(const QString& path, const ImageWriteOptions& options);
+
 // PNG/JPEG/TIFF get the display-referred pixels (the view transform applied), EXR the scene-linear ones.
 // PNG and EXR carry projectJson. The file appears whole or not at all. nullopt on success, else a
 // message that names the file.

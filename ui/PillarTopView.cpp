@@ -18,7 +18,7 @@ PillarTopView::PillarTopView(ProjectDocument* doc, QWidget* parent)
     , doc_(doc)
 {
     setObjectName(QStringLiteral("pillarTopView"));
-    setMinimumSize(160, 160);
+    setMinimumSize(200, 200); // big enough to aim at a pillar; the fields below keep their room
     setMouseTracking(true);
     setToolTip(tr("Drag a pillar to move it. The slice shows rock (dark) and air at the chosen height."));
 }

@@ -2,9 +2,18 @@
 
 #include "ImageFile.h"
 
+#include <OpenImageIO/imageio.h>
+
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
+
+#include <sys/stat.h>
+
+#include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -120,7 +129,7 @@ TEST(Cli, RenderDrawsTheMaterialViewAndItsPresets)
         << r.out.toStdString();
     // The image carries the project with the view it shows, so opening it opens the material view.
     QString error;
-    const auto embedded = strata::render::readProjectFromImage(png, error);
+    const auto embedded = ::strata::render::readProjectFromImage(png, error);
     ASSERT_TRUE(embedded) << error.toStdString();
     EXPECT_TRUE(embedded->contains("\"mode\": \"materials\"")) << embedded->toStdString();
 
@@ -254,6 +263,169 @@ TEST(Cli, MeshWritesObjAndPlyWithOverrides)
     const CommandResult unwritable = strata({"mesh", kSphere, "-o", "/nonexistent/dir/out.obj"});
     EXPECT_EQ(unwritable.exitCode, 1);
     EXPECT_TRUE(unwritable.err.contains("/nonexistent/dir/out.obj"));
+}
+
+} // namespace
+
+// ---- hostile and unlucky input (issue: bounded memory, no hangs, no silent truncation, no clobbering)
+
+namespace {
+
+// A small, fast project: the cascades rock on a coarse grid.
+const QStringList kCoarse = {"--set", "grid.voxelsPerBlock=8"};
+
+QStringList entriesOf(const QString& dir)
+{
+    return QDir(dir).entryList(QDir::Files | QDir::Hidden | QDir::System);
+}
+
+void writeProjectWithTexture(const QString& project, const QString& albedo)
+{
+    QFile f(project);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(QStringLiteral(R"({"format": "strata-project", "version": 1,
+        "density": {"preset": "sphere"}, "grid": {"voxelsPerBlock": 8},
+        "textureSets": [{"name": "rock", "albedo": "%1"}]})")
+                .arg(albedo)
+                .toUtf8());
+}
+
+TEST(CliHostile, ReadsThatNeverEndAreRefusedAtOnce)
+{
+    QTemporaryDir dir;
+    const QString fifo = dir.filePath("f.json");
+    ASSERT_EQ(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    const QString link = dir.filePath("zero.json");
+    ASSERT_TRUE(QFile::link("/dev/zero", link));
+    for (const QString& path : {QStringLiteral("/dev/zero"), QStringLiteral("/dev/urandom"), link, fifo}) {
+        for (const char* command : {"validate", "mesh"}) {
+            QStringList args{QLatin1String(command), path};
+            if (QLatin1String(command) == QLatin1String("mesh")) args << "-o" << dir.filePath("m.obj");
+            const CommandResult r = strata(args);
+            EXPECT_EQ(r.exitCode, 1) << command << " " << path.toStdString() << r.err.toStdString();
+            EXPECT_TRUE(r.err.contains("a device") || r.err.contains("named pipe")) << r.err.toStdString();
+        }
+    }
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath("m.obj")));
+}
+
+TEST(CliHostile, TexturesThatAreNotRegularImagesAreRefusedWithoutHanging)
+{
+    QTemporaryDir dir;
+    const QString fifo = dir.filePath("tex.png");
+    ASSERT_EQ(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    // A BMP named *.png: refused by what it is, not what it is called.
+    const QString bmp = dir.filePath("fake.png");
+    {
+        auto out = OIIO::ImageOutput::create(dir.filePath("fake.bmp").toStdString());
+        ASSERT_TRUE(out);
+        const std::vector<unsigned char> pixels(8 * 8 * 3, 128);
+        ASSERT_TRUE(out->open(dir.filePath("fake.bmp").toStdString(), OIIO::ImageSpec(8, 8, 3, OIIO::TypeDesc::UINT8)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
+        out->close();
+        ASSERT_TRUE(QFile::rename(dir.filePath("fake.bmp"), bmp));
+    }
+    for (const auto& [texture, why] : {std::pair{fifo, "named pipe"}, std::pair{bmp, "bmp data"}}) {
+        const QString project = dir.filePath("p.strata.json");
+        QFile::remove(project);
+        writeProjectWithTexture(project, texture);
+        const CommandResult r = strata({"render", project, "-o", dir.filePath("x.png"), "--size", "32x32"});
+        EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+        EXPECT_TRUE(r.err.contains(QLatin1String(why))) << r.err.toStdString();
+    }
+}
+
+TEST(CliHostile, OutputsThatAreNotRegularFilesAreNeverReplaced)
+{
+    QTemporaryDir dir;
+    const QString link = dir.filePath("null.png");
+    ASSERT_TRUE(QFile::link("/dev/null", link));
+    for (const QStringList& args :
+         {QStringList{"render", kSphere, "-o", link, "--size", "16x16"} + kCoarse,
+          QStringList{"mesh", kSphere, "-o", dir.filePath("null.obj")} + kCoarse}) {
+        if (args.contains(dir.filePath("null.obj"))) ASSERT_TRUE(QFile::link("/dev/null", dir.filePath("null.obj")));
+        const CommandResult r = strata(args);
+        EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+        EXPECT_TRUE(r.err.contains("a device")) << r.err.toStdString();
+    }
+    EXPECT_TRUE(QFileInfo("/dev/null").exists() && !QFileInfo("/dev/null").isFile()) << "still the device";
+    EXPECT_TRUE(QFileInfo(link).isSymLink());
+    // A symlink to a regular file: the file it names is replaced, the link stays a link.
+    const QString real = dir.filePath("real.png"), toReal = dir.filePath("toReal.png");
+    QFile(real).open(QIODevice::WriteOnly);
+    ASSERT_TRUE(QFile::link(real, toReal));
+    EXPECT_EQ(strata(QStringList{"render", kSphere, "-o", toReal, "--size", "16x16"} + kCoarse).exitCode, 0);
+    EXPECT_TRUE(QFileInfo(toReal).isSymLink());
+    EXPECT_GT(QFileInfo(real).size(), 0);
+}
+
+TEST(CliHostile, ConcurrentWritersToOneOutputLeaveOneWholeFile)
+{
+    QTemporaryDir dir;
+    const QString out = dir.filePath("same.png");
+    std::vector<std::unique_ptr<QProcess>> runs;
+    for (int i = 0; i < 4; ++i) {
+        runs.push_back(std::make_unique<QProcess>());
+        runs.back()->start(QStringLiteral(STRATA_BINARY),
+                           QStringList{"render", kSphere, "-o", out, "--size", "24x24"} + kCoarse);
+    }
+    for (auto& p : runs) {
+        ASSERT_TRUE(p->waitForFinished(120000));
+        EXPECT_EQ(p->exitCode(), 0) << p->readAllStandardError().toStdString();
+    }
+    QString error;
+    EXPECT_TRUE(::strata::render::readProjectFromImage(out, error).has_value()) << error.toStdString();
+    EXPECT_EQ(entriesOf(dir.path()), QStringList{"same.png"}) << "no temporaries left behind";
+}
+
+// A full disk (here a file size limit: writes fail with EFBIG as with ENOSPC) must not leave a truncated
+// image or mesh and report success; the older file at that path stays as it was.
+TEST(CliHostile, AFailedWriteLeavesTheOldFileAndExitsWithAnError)
+{
+    QTemporaryDir dir;
+    for (const char* name : {"big.png", "big.ply"}) {
+        const QString out = dir.filePath(QLatin1String(name));
+        {
+            QFile old(out);
+            ASSERT_TRUE(old.open(QIODevice::WriteOnly));
+            old.write("the previous file");
+        }
+        const bool image = QLatin1String(name).endsWith(QLatin1String(".png"));
+        const QString command =
+            image ? QStringLiteral("render '%1' -o '%2' --size 1024x1024 --set grid.voxelsPerBlock=8").arg(kSphere, out)
+                  : QStringLiteral("mesh '%1' -o '%2'").arg(kSphere, out);
+        QProcess p;
+        p.start(QStringLiteral("/bin/bash"),
+                {"-c", QStringLiteral("ulimit -f 32; trap '' XFSZ; exec '%1' %2").arg(QStringLiteral(STRATA_BINARY), command)});
+        ASSERT_TRUE(p.waitForFinished(120000));
+        EXPECT_EQ(p.exitCode(), 1) << name << p.readAllStandardError().toStdString();
+        QFile old(out);
+        ASSERT_TRUE(old.open(QIODevice::ReadOnly));
+        EXPECT_EQ(old.readAll(), QByteArray("the previous file")) << name;
+        old.close();
+        QFile::remove(out);
+    }
+    EXPECT_TRUE(entriesOf(dir.path()).isEmpty()) << entriesOf(dir.path()).join(", ").toStdString();
+}
+
+// Options are checked before the work: a bit depth PNG lacks is refused before a large render starts.
+TEST(CliHostile, EveryOptionIsCheckedBeforeAnyWork)
+{
+    QTemporaryDir dir;
+    const CommandResult r = strata({"render", kCascades, "-o", dir.filePath("x.png"), "--depth", "32", "--size", "4096x4096"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("32-bit is not available for .png")) << r.err.toStdString();
+    EXPECT_FALSE(r.out.contains("triangles")) << "nothing was meshed or rendered: " << r.out.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath("x.png")));
+}
+
+TEST(CliHostile, ParametersWhoseFunctionIsUndefinedAreRefused)
+{
+    QTemporaryDir dir;
+    const CommandResult r = strata(QStringList{"mesh", kCascades, "-o", dir.filePath("m.obj"), "--set", "density.epsilon=0"} + kCoarse);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("density.epsilon")) << r.err.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath("m.obj")));
 }
 
 } // namespace
