@@ -136,6 +136,18 @@ QString createTemporaryBeside(const QString& path, QString& error)
         error = QStringLiteral("%1: cannot write in %2: %3").arg(path, info.absolutePath(), file.errorString());
         return QString();
     }
+    // QTemporaryFile makes 0600 files; the file it becomes keeps the mode of the one it replaces, or gets
+    // what a plain new file would (0666 less the umask), as QSaveFile does.
+    struct stat old {};
+    mode_t mode;
+    if (::stat(QFile::encodeName(path).constData(), &old) == 0 && S_ISREG(old.st_mode)) {
+        mode = old.st_mode & 07777;
+    } else {
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        mode = 0666 & ~mask;
+    }
+    ::fchmod(file.handle(), mode);
     return file.fileName();
 }
 

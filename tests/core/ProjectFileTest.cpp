@@ -5,11 +5,14 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
+
+#include <sys/stat.h>
 
 namespace strata {
 namespace {
@@ -361,6 +364,20 @@ TEST(ProjectFile, SavingKeepsABackupAndFailedSavesChangeNothing)
     ASSERT_TRUE(e2.has_value());
     EXPECT_TRUE(e2->contains(nowhere));
     EXPECT_FALSE(QFile::exists(nowhere));
+}
+
+// A saved file keeps the mode of the one it replaced (the temporary it is written as starts 0600).
+TEST(ProjectFile, ASaveKeepsTheFilesPermissions)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath("p.strata.json");
+    ASSERT_EQ(saveProject(Project::defaults(), path), std::nullopt);
+    ASSERT_TRUE(::chmod(QFile::encodeName(path).constData(), 0640) == 0);
+    ASSERT_EQ(saveProject(Project::defaults(), path), std::nullopt);
+    struct stat st {};
+    ASSERT_EQ(::stat(QFile::encodeName(path).constData(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0640u);
+    EXPECT_TRUE(QFileInfo::exists(path + ".bak"));
 }
 
 TEST(ProjectFile, OverridesAreTypedAndValidatedLikeTheFile)
