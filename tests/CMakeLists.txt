@@ -74,39 +74,29 @@ gtest_discover_tests(strata_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMEN
 # GUI tests drive the real main window; they need an X server, so ctest starts a private Xvfb
 # (Qt's offscreen platform has no working core-profile GL, see DESIGN.md).
 find_program(XVFB_RUN xvfb-run REQUIRED)
-add_executable(strata_gui_tests gui/MainWindowTest.cpp)
-target_link_libraries(strata_gui_tests PRIVATE strata_ui Qt6::Test)
-target_compile_definitions(strata_gui_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  STRATA_BINARY="$<TARGET_FILE:strata>")
-add_dependencies(strata_gui_tests strata)
-add_test(NAME gui.MainWindow
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:strata_gui_tests>)
+set(STRATA_XVFB ${XVFB_RUN} -a -s "-screen 0 1600x1200x24")
 # Leak checking off under asan as for the other GL tests (libdbus leaks too).
-set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 300
-  ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")
+set(STRATA_GUI_TEST_ENV "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")
+# One GUI test executable: the window's library, QTest, the strata binary built first (some run the CLI).
+function(strata_gui_test name target source timeout)
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE strata_ui Qt6::Test)
+  target_compile_definitions(${target} PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STRATA_BINARY="$<TARGET_FILE:strata>")
+  add_dependencies(${target} strata)
+  add_test(NAME ${name} COMMAND ${STRATA_XVFB} $<TARGET_FILE:${target}>)
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT "${STRATA_GUI_TEST_ENV}")
+endfunction()
+strata_gui_test(gui.MainWindow strata_gui_tests gui/MainWindowTest.cpp 300)
 # The editor's flows: docks, undo, files, autosave and recovery, export, settings.
-add_executable(strata_editor_tests gui/EditorTest.cpp)
-target_link_libraries(strata_editor_tests PRIVATE strata_ui Qt6::Test)
-target_compile_definitions(strata_editor_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME gui.Editor
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:strata_editor_tests>)
-set_tests_properties(gui.Editor PROPERTIES TIMEOUT 400
-  ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")
+strata_gui_test(gui.Editor strata_editor_tests gui/EditorTest.cpp 400)
 # The artist's first hour: files and their textures, keys, docks, the viewport's feedback.
-add_executable(strata_first_hour_tests gui/FirstHourTest.cpp)
-target_link_libraries(strata_first_hour_tests PRIVATE strata_ui Qt6::Test)
-target_compile_definitions(strata_first_hour_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  STRATA_BINARY="$<TARGET_FILE:strata>")
-add_dependencies(strata_first_hour_tests strata)
-add_test(NAME gui.FirstHour
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:strata_first_hour_tests>)
-set_tests_properties(gui.FirstHour PROPERTIES TIMEOUT 400
-  ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0")
+strata_gui_test(gui.FirstHour strata_first_hour_tests gui/FirstHourTest.cpp 400)
 # The same window on a context too old for the renderers: a clear message, no crash.
 add_test(NAME gui.OpenGLTooOld
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:strata_gui_tests> anOldOpenGLIsNamedInsteadOfCrashing)
+  COMMAND ${STRATA_XVFB} $<TARGET_FILE:strata_gui_tests> anOldOpenGLIsNamedInsteadOfCrashing)
 set_tests_properties(gui.OpenGLTooOld PROPERTIES TIMEOUT 120
-  ENVIRONMENT "QT_QPA_PLATFORM=xcb;ASAN_OPTIONS=detect_leaks=0;MESA_GL_VERSION_OVERRIDE=3.3")
+  ENVIRONMENT "${STRATA_GUI_TEST_ENV};MESA_GL_VERSION_OVERRIDE=3.3")
 
 # GPU marching cubes against the CPU mesher, headless (llvmpipe here).
 add_executable(strata_gpu_terrain_tests render/GpuTerrainTest.cpp)
