@@ -4,6 +4,7 @@ add_library(strata_core STATIC
   AmbientOcclusion.cpp
   DensityEvaluation.cpp
   DensityKernel.cpp
+  FileOnDisk.cpp
   JsonPath.cpp
   MarchingCubesMesher.cpp
   MeshExport.cpp

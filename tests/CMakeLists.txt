@@ -4,6 +4,7 @@ find_package(GTest REQUIRED)
 add_executable(strata_core_tests
   core/AmbientOcclusionTest.cpp
   core/DensityTest.cpp
+  core/FileOnDiskTest.cpp
   core/MarchingCubesTest.cpp
   core/MaterialTest.cpp
   core/MeshExportTest.cpp
@@ -92,6 +93,8 @@ strata_gui_test(gui.MainWindow strata_gui_tests gui/MainWindowTest.cpp 300)
 strata_gui_test(gui.Editor strata_editor_tests gui/EditorTest.cpp 400)
 # The artist's first hour: files and their textures, keys, docks, the viewport's feedback.
 strata_gui_test(gui.FirstHour strata_first_hour_tests gui/FirstHourTest.cpp 400)
+# Two studios on one file: a save never writes silently over a file another program changed.
+strata_gui_test(gui.FileConflict strata_file_conflict_tests gui/FileConflictTest.cpp 300)
 # The same window on a context too old for the renderers: a clear message, no crash.
 add_test(NAME gui.OpenGLTooOld
   COMMAND ${STRATA_XVFB} $<TARGET_FILE:strata_gui_tests> anOldOpenGLIsNamedInsteadOfCrashing)

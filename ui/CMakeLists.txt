@@ -2,6 +2,7 @@
 # Wires widgets to the project model and the renderers; holds no rendering or density math.
 add_library(strata_ui STATIC
   DensityDock.cpp
+  DiskConflictDialog.cpp
   ExportDialog.cpp
   LightingDock.cpp
   ListEditorButtons.cpp

@@ -318,14 +318,21 @@ void MainWindow::createMenus()
     saveAs->setShortcuts(standardKeysOr(QKeySequence::SaveAs, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)}));
     QAction* revert = file->addAction(tr("Re&vert"), this, [this] {
         commitTyping();
-        if (!isWritablePath(doc_->path()) || !doc_->isModified()) return;
+        if (!isWritablePath(doc_->path())) return;
+        if (!doc_->isModified()) {
+            // Nothing of ours to lose: the file as another program left it, if one changed it.
+            if (onDisk_.check() == FileOnDisk::Change::Modified)
+                reloadFromDisk(tr("Loaded %1 as it is on disk now").arg(documentName()));
+            return;
+        }
         const QString question = tr("Discard every change since the last save?");
         QMessageBox::StandardButton answer = QMessageBox::Yes; // nobody to ask (STRATA_NO_DIALOGS): as asked
         if (savePrompt_)
             answer = savePrompt_(question);
         else if (dialogsAllowed())
             answer = QMessageBox::question(this, tr("Revert"), question);
-        if (answer == QMessageBox::Yes) openProject(doc_->path());
+        if (answer == QMessageBox::Yes)
+            reloadFromDisk(tr("Reverted to %1 as it is on disk").arg(documentName()));
     });
     revert->setObjectName(QStringLiteral("actionRevert"));
     file->addSeparator();
@@ -561,6 +568,10 @@ bool MainWindow::openProject(const QString& path)
 {
     // An image Strata exported carries its project: open that (a note says where it came from).
     const bool fromImage = render::imageFormatForPath(path).has_value();
+    // The file's bytes are recorded before it is read: a write in between is a change Save asks about later,
+    // never one it misses.
+    FileOnDisk onDisk =
+        fromImage || !isWritablePath(path) ? FileOnDisk() : FileOnDisk::read(path, kMaxProjectFileBytes);
     ProjectLoad r;
     if (fromImage) {
         QString error;
@@ -589,6 +600,7 @@ bool MainWindow::openProject(const QString& path)
     // An image's project is saved as a new project file, not over the image; it is named after it.
     untitledName_ = fromImage ? QFileInfo(path).fileName() : QString();
     doc_->reset(*r.project, fromImage ? QString() : path);
+    trackFile(std::move(onDisk), tr("opened it"));
     savedCamera_ = project().camera;
     savedMaterialCamera_ = project().materials.camera;
     if (!fromImage) addRecent(path);
@@ -609,6 +621,7 @@ void MainWindow::newProject(const QString& bundledPath)
     if (!r.ok()) return;
     untitledName_.clear();
     doc_->reset(*r.project, QString());
+    trackFile(FileOnDisk(), QString());
     savedCamera_ = project().camera;
     savedMaterialCamera_ = project().materials.camera;
     notify(tr("New project from %1: File > Save As writes it").arg(QFileInfo(bundledPath).fileName()));
@@ -631,10 +644,11 @@ bool MainWindow::save()
     return saveAs(doc_->path());
 }
 
-QString MainWindow::askSavePath()
+QString MainWindow::askSavePath(const QString& suffix)
 {
-    const QString suggested = suggestedSavePath(
+    QString suggested = suggestedSavePath(
         isWritablePath(doc_->path()) ? QFileInfo(doc_->path()).absolutePath() : lastDirectory(), documentName());
+    if (!suffix.isEmpty()) suggested.insert(suggested.size() - qsizetype(qstrlen(kProjectSuffix)), suffix);
     if (savePathPrompt_) return withProjectSuffix(savePathPrompt_(suggested));
     if (!dialogsAllowed()) return QString();
     return withProjectSuffix(QFileDialog::getSaveFileName(this, tr("Save Project As"), suggested,
@@ -649,6 +663,15 @@ QString MainWindow::documentName() const
 
 bool MainWindow::saveAs(const QString& path)
 {
+    // Over the file this window read or wrote: not when another program changed it since, unless the user
+    // says so. One that was deleted meanwhile is simply written again.
+    bool recreated = false;
+    if (onDisk_.isFile(path)) {
+        const FileOnDisk::Change change = onDisk_.check();
+        if (change == FileOnDisk::Change::Modified)
+            if (const std::optional<bool> handled = resolveChangeOnDisk(path)) return *handled;
+        recreated = change == FileOnDisk::Change::Deleted;
+    }
     std::optional<QString> error;
     if (QFileInfo(path).isDir())
         error = tr("%1 is a folder: not saved (give the project a file name)").arg(path);
@@ -659,14 +682,92 @@ bool MainWindow::saveAs(const QString& path)
         if (dialogsAllowed()) QMessageBox::warning(this, tr("Not saved"), *error);
         return false;
     }
+    // The bytes saveProject wrote (the same function of the project and the file's folder): what the next
+    // save expects to find there.
+    trackFile(FileOnDisk::written(path, projectToBytes(project(), QFileInfo(path).absolutePath()),
+                                  kMaxProjectFileBytes),
+              tr("last saved it"));
     untitledName_.clear();
     doc_->markSaved(path);
     addRecent(path);
     if (recoveryLocked_) recovery_->discard();
     savedCamera_ = project().camera;
     savedMaterialCamera_ = project().materials.camera;
-    notify(tr("Saved %1").arg(path));
+    notify(recreated ? tr("Saved %1 (it had been deleted or moved on disk: written again)").arg(path)
+                     : tr("Saved %1").arg(path));
     return true;
+}
+
+void MainWindow::trackFile(FileOnDisk file, const QString& since)
+{
+    onDisk_ = std::move(file);
+    onDiskSince_ = since;
+    reportedChange_ = FileOnDisk();
+}
+
+std::optional<bool> MainWindow::resolveChangeOnDisk(const QString& path)
+{
+    const QString name = QFileInfo(path).fileName();
+    const QString question = diskConflictQuestion(name, onDiskSince_);
+    reportedChange_ = FileOnDisk::read(path, kMaxProjectFileBytes); // told now: the focus note stays quiet
+    DiskConflictChoice choice = DiskConflictChoice::Cancel; // nobody to ask: nothing written, nothing lost
+    if (diskConflictPrompt_)
+        choice = diskConflictPrompt_(question);
+    else if (dialogsAllowed())
+        choice = askDiskConflict(this, question, name);
+    switch (choice) {
+    case DiskConflictChoice::Overwrite:
+        return std::nullopt;
+    case DiskConflictChoice::SaveAs: {
+        const QString other = askSavePath(tr(" (mine)"));
+        return !other.isEmpty() && saveAs(other);
+    }
+    case DiskConflictChoice::Reload:
+        reloadFromDisk(
+            tr("Reloaded %1 as the other program saved it; your changes were discarded").arg(name));
+        return false; // nothing was saved
+    case DiskConflictChoice::Cancel:
+        break;
+    }
+    notify(tr("Not saved: %1 was changed on disk by another program").arg(name));
+    return false;
+}
+
+bool MainWindow::reloadFromDisk(const QString& note)
+{
+    // A file that no longer opens is reported by openProject, and the window keeps ours, changes and all.
+    if (!openProject(doc_->path())) return false;
+    if (recoveryLocked_) recovery_->discard(); // the changes were discarded on purpose
+    notify(note);
+    return true;
+}
+
+bool MainWindow::noticeChangeOnDisk()
+{
+    if (!onDisk_.isFile(doc_->path())) return false;
+    const FileOnDisk::Change change = onDisk_.quickCheck();
+    if (change == FileOnDisk::Change::Unchanged) return false;
+    // Once per version of the file: each activation would say it again otherwise.
+    if (reportedChange_.isTracked() && reportedChange_.quickCheck() == FileOnDisk::Change::Unchanged)
+        return true;
+    reportedChange_ = FileOnDisk::read(onDisk_.path(), kMaxProjectFileBytes);
+    const QString name = documentName();
+    if (change == FileOnDisk::Change::Deleted)
+        notify(tr("%1 was deleted or moved on disk by another program; Save writes it again").arg(name));
+    else if (doc_->isModified())
+        notify(tr("%1 was changed on disk by another program; Save asks what to do, File > Revert shows that "
+                  "version")
+                   .arg(name));
+    else
+        notify(tr("%1 was changed on disk by another program; File > Revert loads that version").arg(name));
+    return true;
+}
+
+void MainWindow::changeEvent(QEvent* e)
+{
+    QMainWindow::changeEvent(e);
+    // As editors do, coming back to the window: a stat, and a read only when the stat moved.
+    if (e->type() == QEvent::ActivationChange && isActiveWindow()) noticeChangeOnDisk();
 }
 
 bool MainWindow::maybeSave()
@@ -740,8 +841,16 @@ bool MainWindow::offerRecovery()
         return false;
     }
     // Restored work is unsaved work: modified, and saved to the original file only when the user says so.
-    doc_->reset(recovered->project,
-                isWritablePath(recovered->originalPath) ? recovered->originalPath : QString(), true);
+    const QString original = isWritablePath(recovered->originalPath) ? recovered->originalPath : QString();
+    doc_->reset(recovered->project, original, true);
+    // The original as the edits started from it, when the autosave knew; an older autosave's: as it is now.
+    if (original.isEmpty())
+        trackFile(FileOnDisk(), QString());
+    else if (recovered->originalSha256.isEmpty())
+        trackFile(FileOnDisk::read(original, kMaxProjectFileBytes), tr("restored the autosave"));
+    else
+        trackFile(FileOnDisk::withHash(original, recovered->originalSha256, kMaxProjectFileBytes),
+                  tr("began the changes the autosave kept"));
     notify(tr("Restored the autosave of %1; save to keep it").arg(from));
     return true;
 }
@@ -749,7 +858,8 @@ bool MainWindow::offerRecovery()
 void MainWindow::autosaveNow()
 {
     if (!recoveryLocked_ || !doc_->isModified()) return;
-    if (auto error = recovery_->write(project(), doc_->path())) notify(*error);
+    const QByteArray original = onDisk_.isFile(doc_->path()) ? onDisk_.hash() : QByteArray();
+    if (auto error = recovery_->write(project(), doc_->path(), original)) notify(*error);
 }
 
 void MainWindow::onProjectChanged(const Project& before, const Project& after)

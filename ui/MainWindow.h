@@ -3,6 +3,8 @@
 // views, export), settings, autosave and the status bar. It wires widgets to the document and the
 // document's changes to the viewport, the mesher and the texture loader; it holds no rendering math.
 
+#include "DiskConflictDialog.h"
+#include "FileOnDisk.h"
 #include "Project.h"
 #include "ProjectDocument.h"
 #include "TerrainBuilder.h"
@@ -57,8 +59,10 @@ public:
     bool openProject(const QString& path);
     // Asks about unsaved changes first; false when the user cancelled or the file did not open.
     bool openWithPrompt(const QString& path);
-    // Saves to the project's file (Save As when it has none or is a bundled one); false on failure.
+    // Saves to the project's file (Save As when it has none or is a bundled one); false on failure, or when
+    // the file changed on disk since this window read or wrote it and the user did not choose Overwrite.
     bool save();
+    // Over the file this window read or wrote, the same question when another program changed it since.
     bool saveAs(const QString& path);
     // A new project from a bundled preset project (untitled).
     void newProject(const QString& bundledPath);
@@ -66,6 +70,10 @@ public:
     bool offerRecovery();
     // Writes the recovery file now if the project is modified (the timer calls it every few minutes).
     void autosaveNow();
+    // What the window does when it regains focus: a note in the status bar when the project's file was
+    // changed or deleted on disk by another program since this window read or wrote it (once per version
+    // of the file). True when it was.
+    bool noticeChangeOnDisk();
 
     const Project& project() const { return doc_->project(); }
     ProjectDocument* document() const { return doc_; }
@@ -93,11 +101,16 @@ public:
     // Save As: given the suggested path, the path chosen ("" to cancel); the suffix rule applies after.
     using SavePathPrompt = std::function<QString(const QString& suggested)>;
     void setSavePathPrompt(SavePathPrompt prompt) { savePathPrompt_ = std::move(prompt); }
+    // Save, when the file changed on disk since this window read or wrote it: given the question, the
+    // choice (nobody to ask: Cancel, nothing written).
+    using DiskConflictPrompt = std::function<DiskConflictChoice(const QString& question)>;
+    void setDiskConflictPrompt(DiskConflictPrompt prompt) { diskConflictPrompt_ = std::move(prompt); }
     using RecoveryPrompt = std::function<bool(const QString& question)>;
     void setRecoveryPrompt(RecoveryPrompt prompt) { recoveryPrompt_ = std::move(prompt); }
     RecoveryStore* recovery() const { return recovery_.get(); }
 
 protected:
+    void changeEvent(QEvent* e) override;
     void closeEvent(QCloseEvent* e) override;
     void dragEnterEvent(QDragEnterEvent* e) override;
     void dropEvent(QDropEvent* e) override;
@@ -112,6 +125,13 @@ private:
     void saveSettings() const;
     // Unsaved changes: save, discard or cancel; true when it is fine to go on.
     bool maybeSave();
+    // The project's file as this window read or wrote it; `since` finishes "changed on disk ... since you".
+    void trackFile(FileOnDisk file, const QString& since);
+    // Saving over `path`, which another program changed: asks. nullopt: write it (Overwrite); otherwise
+    // what the save returns (saved elsewhere, reloaded, cancelled).
+    std::optional<bool> resolveChangeOnDisk(const QString& path);
+    // The project's file as it is on disk now, our changes discarded; false when it does not open.
+    bool reloadFromDisk(const QString& note);
     // Focused editors commit what is typed in them (before a save, a close, an open).
     void commitTyping();
     void onProjectChanged(const Project& before, const Project& after);
@@ -128,7 +148,8 @@ private:
     static QString presetTitle(const QString& presetName);
     QString lastDirectory() const;
     // The Save As dialog (or the test's prompt): a path with the project suffix, or "" when cancelled.
-    QString askSavePath();
+    // `suffix` is added to the proposed name (" (mine)" beside a file another program changed).
+    QString askSavePath(const QString& suffix = {});
     // The project's file name, or what an unsaved one is called ("Untitled", the image it came from).
     QString documentName() const;
 
@@ -170,10 +191,14 @@ private:
     int meshesShown_ = 0;
     CameraSettings savedCamera_; // as the project file has them
     CameraSettings savedMaterialCamera_;
-    QString untitledName_; // an unsaved project opened from an image: the image's file name
+    QString untitledName_;      // an unsaved project opened from an image: the image's file name
+    FileOnDisk onDisk_;         // the project's file as this window last read or wrote it
+    QString onDiskSince_;       // "opened it", "last saved it": when that was
+    FileOnDisk reportedChange_; // the version of the file a focus note already told about
     SavePrompt savePrompt_;
     SavePathPrompt savePathPrompt_;
     RecoveryPrompt recoveryPrompt_;
+    DiskConflictPrompt diskConflictPrompt_;
 };
 
 } // namespace strata::ui

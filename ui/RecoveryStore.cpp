@@ -35,8 +35,8 @@ bool RecoveryStore::lock()
 }
 
 // The recovery file is one JSON document, so a crash mid-write can never pair a project with another
-// project's folder: {"strataRecovery": 1, "project": original path, "baseDir": ..., "saved": ...,
-// "document": the project as its own file would hold it}.
+// project's folder: {"strataRecovery": 1, "project": original path, "projectSha256": what that file held
+// (optional), "baseDir": ..., "saved": ..., "document": the project as its own file would hold it}.
 std::optional<RecoveredProject> RecoveryStore::pending(QString* error) const
 {
     if (!isLocked() || !QFileInfo::exists(recoveryFile())) return std::nullopt;
@@ -54,10 +54,12 @@ std::optional<RecoveredProject> RecoveryStore::pending(QString* error) const
     }
     return RecoveredProject{
         *r.project, root.value(QStringLiteral("project")).toString(),
+        root.value(QStringLiteral("projectSha256")).toString().toLatin1(),
         QDateTime::fromString(root.value(QStringLiteral("saved")).toString(), Qt::ISODate)};
 }
 
-std::optional<QString> RecoveryStore::write(const Project& project, const QString& originalPath)
+std::optional<QString> RecoveryStore::write(const Project& project, const QString& originalPath,
+                                            const QByteArray& originalSha256)
 {
     if (!isLocked()) return QStringLiteral("another Strata is running; it keeps the recovery file");
     QDir().mkpath(directory_);
@@ -65,11 +67,13 @@ std::optional<QString> RecoveryStore::write(const Project& project, const QStrin
     const QString base = originalPath.isEmpty() || originalPath.startsWith(QLatin1Char(':'))
                              ? QDir::homePath()
                              : QFileInfo(originalPath).absolutePath();
-    const QJsonObject root{{"strataRecovery", 1},
-                           {"project", originalPath},
-                           {"baseDir", base},
-                           {"saved", QDateTime::currentDateTime().toString(Qt::ISODate)},
-                           {"document", projectToJson(project, base)}};
+    QJsonObject root{{"strataRecovery", 1},
+                     {"project", originalPath},
+                     {"baseDir", base},
+                     {"saved", QDateTime::currentDateTime().toString(Qt::ISODate)},
+                     {"document", projectToJson(project, base)}};
+    if (!originalSha256.isEmpty())
+        root.insert(QStringLiteral("projectSha256"), QString::fromLatin1(originalSha256));
     const QByteArray bytes = QJsonDocument(root).toJson();
     QSaveFile f(recoveryFile());
     if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())

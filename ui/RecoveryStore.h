@@ -19,6 +19,9 @@ namespace strata::ui {
 struct RecoveredProject {
     Project project;
     QString originalPath; // the file it was edited from; empty for an unsaved project
+    // The hex SHA-256 of the original file as the edits started from it (FileOnDisk); empty when not known
+    // (an unsaved project, a file that was not there, an autosave of an older Strata).
+    QByteArray originalSha256;
     QDateTime saved;
 };
 
@@ -34,8 +37,10 @@ public:
     // What a studio that did not exit cleanly left (only with the lock held). A recovery file that no
     // longer reads is reported in `error` and not offered.
     std::optional<RecoveredProject> pending(QString* error = nullptr) const;
-    // Writes atomically (QSaveFile); nullopt on success, else the reason naming the file.
-    std::optional<QString> write(const Project& project, const QString& originalPath);
+    // Writes atomically (QSaveFile); nullopt on success, else the reason naming the file. `originalSha256`:
+    // what the original file held when the edits started, so a restore can tell whether it changed since.
+    std::optional<QString> write(const Project& project, const QString& originalPath,
+                                 const QByteArray& originalSha256 = {});
     // The work is saved or deliberately dropped: nothing to recover.
     void discard();
     // A clean exit: no recovery file stays behind, the lock goes.
