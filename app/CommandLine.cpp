@@ -1,5 +1,6 @@
 #include "CommandLine.h"
 
+#include "BuildBudget.h"
 #include "ColourConfig.h"
 #include "GlDriver.h"
 #include "GpuTerrainMesher.h"
@@ -13,7 +14,9 @@
 #include "ParamReference.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
+#include "TextureImage.h"
 #include "TriplanarImages.h"
+#include "RenderedImage.h"
 
 #include <QFileInfo>
 #include <QTextStream>
@@ -127,6 +130,16 @@ std::optional<Options> parse(const QStringList& args, int& exitCode)
                 return std::nullopt;
             }
             o.mesher = *v;
+        } else if (a == QLatin1String("--memory-budget")) {
+            auto v = value("--memory-budget");
+            if (!v) return std::nullopt;
+            QString why;
+            const auto bytes = parseByteSize(*v, why);
+            if (!bytes) {
+                exitCode = usage(QStringLiteral("--memory-budget: %1").arg(why));
+                return std::nullopt;
+            }
+            setBuildBudgetBytes(*bytes);
         } else if (a == QLatin1String("--no-ao")) {
             o.ambientOcclusion = false;
         } else if (a.startsWith(QLatin1Char('-')) && a.size() > 1) {
@@ -158,7 +171,13 @@ std::optional<Project> load(const Options& o)
 
 int validate(const Options& o)
 {
-    if (!load(o)) return kExitInvalid;
+    const std::optional<Project> p = load(o);
+    if (!p) return kExitInvalid;
+    // A valid file can still be too big to build on this machine: say so, without failing (the file is
+    // fine, and another machine's budget may hold it).
+    if (auto refused = checkBuildBudget(*p, DensityKernel(p->density), buildBudgetBytes(), o.threads))
+        err() << o.project << ": warning: cannot be built here: " << *refused << "\n";
+    err().flush();
     out() << o.project << ": valid\n";
     return 0;
 }
@@ -178,6 +197,10 @@ std::optional<Project> loadAndMesh(const Options& o, Mesh& mesh, TerrainBuildSta
     if (!p) return std::nullopt;
     TerrainBuilder builder;
     stats = builder.build(*p, mesh, o.threads);
+    if (!stats.error.isEmpty()) {
+        err() << o.project << ": " << stats.error << "\n";
+        return std::nullopt;
+    }
     return p;
 }
 
@@ -327,12 +350,22 @@ int renderCommand(const Options& o)
         choice = render::gpuUnavailable(gpu.error());
     if (choice.kind == render::MesherKind::Gpu) {
         gpu.finish();
+        if (!gpu.refusal().empty()) {
+            err() << o.project << ": " << QString::fromStdString(gpu.refusal()) << "\n";
+            gpu.release();
+            return kExitInvalid;
+        }
         source.gpu = &gpu;
         meshMs = gpu.stats().lastRebuildMs;
         triangles = gpu.stats().triangles;
     } else {
         TerrainBuilder builder;
-        meshMs = builder.build(*p, mesh, o.threads).totalMs();
+        const TerrainBuildStats built = builder.build(*p, mesh, o.threads);
+        if (!built.error.isEmpty()) {
+            err() << o.project << ": " << built.error << "\n";
+            return kExitInvalid;
+        }
+        meshMs = built.totalMs();
         source.mesh = &mesh;
         triangles = mesh.triangleCount();
     }
@@ -362,6 +395,30 @@ int renderCommand(const Options& o)
     return 0;
 }
 
+// The numbers docs/project-format.md's Limits table states, as this build and this machine have them.
+QString limitsText()
+{
+    const render::TextureLimits textures;
+    return QStringLiteral(
+               "Limits (docs/project-format.md, \"Limits\"):\n"
+               "  project file, and the project an image carries   %1 (saving a larger one is refused)\n"
+               "  density grid of a project                        %2 of samples\n"
+               "  memory budget of a terrain build                 %3 (default: a quarter of this machine's %4;\n"
+               "                                                   --memory-budget, STRATA_MEMORY_BUDGET or\n"
+               "                                                   the studio's Edit > Memory Budget)\n"
+               "    counts the samples, the mesher's scratch (%5 per block plus its edge caches), %6 per\n"
+               "    vertex and %7 per triangle of the mesh (with its occlusion and one copy for the GPU\n"
+               "    or the file being written)\n"
+               "  one texture image                                %8 pixels a side, %9 decoded\n"
+               "  an exported image                                %10 pixels a side\n")
+        .arg(formatBytes(double(kMaxProjectFileBytes)), formatBytes(kGridMemoryBudgetBytes),
+             formatBytes(buildBudgetBytes()), formatBytes(physicalMemoryBytes()), formatBytes(kBlockBookkeepingBytes),
+             formatBytes(kBuildBytesPerVertex), formatBytes(kBuildBytesPerTriangle))
+        .arg(textures.maxSide)
+        .arg(formatBytes(textures.maxDecodedBytes))
+        .arg(render::kMaxImageSide);
+}
+
 } // namespace
 
 QString helpText()
@@ -382,6 +439,7 @@ QString helpText()
         "                                       PNG/JPEG/TIFF through the view transform, EXR scene-linear;\n"
         "                                       PNG and EXR carry the project (strata IMAGE reopens it)\n"
         "  strata help params                   every project parameter: type, default, range, meaning\n"
+        "  strata help limits                   file sizes, the memory budget, texture and image sizes\n"
         "  strata --help | --version\n"
         "\n"
         "Options:\n"
@@ -391,6 +449,9 @@ QString helpText()
         "  -o, --output FILE the file to write\n"
         "  --threads N       worker threads (0, the default: one per core)\n"
         "  --no-ao           skip ambient occlusion (exported as 1)\n"
+        "  --memory-budget SIZE\n"
+        "                    the most a terrain build may use, e.g. 2GiB (default: a quarter of the\n"
+        "                    machine's memory, or $STRATA_MEMORY_BUDGET); see strata help limits\n"
         "  --mesher M        render: auto (GPU compute on hardware drivers, CPU on llvmpipe), gpu or cpu;\n"
         "                    default $STRATA_MESHER or auto\n"
         "  --size WxH        image size, 1 to 8192 per side (default 1280x720)\n"
@@ -418,6 +479,10 @@ int runCommandLine(const QStringList& args)
     const QString first = args.value(0);
     if (first == QLatin1String("help") && args.value(1) == QLatin1String("params")) {
         out() << paramReferenceMarkdown();
+        return 0;
+    }
+    if (first == QLatin1String("help") && args.value(1) == QLatin1String("limits")) {
+        out() << limitsText();
         return 0;
     }
     if (first == QLatin1String("--help") || first == QLatin1String("-h") || first == QLatin1String("help")) {

@@ -21,6 +21,7 @@ add_library(strata_core STATIC
   ProjectWriter.cpp
   RegularFile.cpp
   StoredPath.cpp
+  BuildBudget.cpp
   ScalarField.cpp
   TerrainBuilder.cpp
 )

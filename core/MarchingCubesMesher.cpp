@@ -1,5 +1,6 @@
 #include "MarchingCubesMesher.h"
 
+#include "BuildBudget.h"
 #include "MarchingCubesTables.h"
 #include "ParallelFor.h"
 
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <utility>
 
@@ -74,6 +76,41 @@ struct alignas(64) BlockWork {
     uint32_t owned = 0;
     size_t firstIndex = 0;
     bool nonFinite = false; // a vertex met a sample that is NaN or infinite
+    double chargedBytes = 0;     // what this block has added to the build's tally (MeshBudget)
+    size_t chargedTriangles = 0;
+};
+
+static_assert(sizeof(BlockWork) <= kBlockBookkeepingBytes, "the build budget's per-block figure is too low");
+
+// The build's running tally of mesh bytes against MeshOptions::budgetBytes, shared by the threads. Blocks
+// charge it after each slice of cells, so a build stops within a slice per thread of the budget.
+struct MeshBudget {
+    double limit = 0; // 0: unbounded
+    const CancelFlag* cancel = nullptr;
+    std::atomic<double> used{0.0};
+    std::atomic<size_t> triangles{0};
+    std::atomic<size_t> blocksDone{0};
+    std::atomic<bool> over{false};
+    CancelFlag stop{false}; // the caller's cancel or the budget: no more work
+
+    // False when the build must stop.
+    bool charge(BlockWork& b)
+    {
+        if (cancelled(cancel)) stop = true;
+        if (limit <= 0) return !stop;
+        const size_t blockTriangles = b.indices.size() / 3;
+        const double bytes =
+            double(b.positions.size()) * kBuildBytesPerVertex + double(blockTriangles) * kBuildBytesPerTriangle;
+        const double delta = bytes - b.chargedBytes;
+        triangles += blockTriangles - b.chargedTriangles;
+        b.chargedBytes = bytes;
+        b.chargedTriangles = blockTriangles;
+        if (used.fetch_add(delta) + delta > limit) {
+            over = true;
+            stop = true;
+        }
+        return !stop;
+    }
 };
 
 struct FieldView {
@@ -287,9 +324,11 @@ void meshRow(const FieldView& f, BlockWork& b, const RowEdges& row, int j, int k
     }
 }
 
-void meshBlock(const FieldView& f, BlockWork& b)
+void meshBlock(const FieldView& f, BlockWork& b, MeshBudget& budget)
 {
     resetBlock(b);
+    b.chargedBytes = 0;
+    b.chargedTriangles = 0;
     const glm::ivec3 n = b.c1 - b.c0;
     scanRows(f, b.c0, n, b.rows);
     for (int lk = 0; lk < n.z; ++lk) {
@@ -302,7 +341,9 @@ void meshBlock(const FieldView& f, BlockWork& b)
             if (!activeCells(b, lj, lk, lo, hi)) continue;
             meshRow(f, b, rowEdges(b, lj, lk), b.c0.y + lj, b.c0.z + lk, b.c0.x + lo, b.c0.x + hi);
         }
+        if (!budget.charge(b)) return;
     }
+    budget.blocksDone++;
     std::sort(b.shared.begin(), b.shared.end());
 }
 
@@ -439,9 +480,19 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
                 blocks[size_t(b)].c1 = glm::min(c0 + bc, f.cells);
             }
 
+    MeshBudget budget;
+    budget.limit = options.budgetBytes;
+    budget.cancel = options.cancel;
     parallelFor(
-        blockCount, options.threads, [&](size_t b) { meshBlock(f, blocks[b]); }, options.cancel);
-    if (cancelled(options.cancel)) {
+        blockCount, options.threads, [&](size_t b) { meshBlock(f, blocks[b], budget); }, &budget.stop);
+    if (budget.over) {
+        stats.overBudget = true;
+        stats.trianglesAtStop = budget.triangles;
+        stats.fractionAtStop = double(budget.blocksDone) / double(blockCount);
+        // What the blocks grew to is the budget's: give it back rather than keep it for the next build.
+        blocks = std::vector<BlockWork>();
+    }
+    if (budget.stop) {
         out.clear();
         return stats;
     }

@@ -25,6 +25,9 @@ struct MeshOptions {
     int blockCells = 48;                // cells per block side (the project's voxelsPerBlock)
     const CancelFlag* cancel = nullptr; // when set during meshing, the result is an empty mesh
     MeshInterpolation interpolation = MeshInterpolation::Linear;
+    // Bytes the mesh may take, counted as core/BuildBudget.h's per-vertex and per-triangle costs while the
+    // blocks are meshed; 0: unbounded. Past it meshing stops and the result is an empty mesh.
+    double budgetBytes = 0;
 };
 
 struct MeshStats {
@@ -33,6 +36,10 @@ struct MeshStats {
     // Triangles left out because a vertex came from a NaN or infinite sample: the mesh never holds a
     // non-finite vertex (an OBJ with NaN in it breaks every tool that reads it).
     size_t droppedTriangles = 0;
+    // Meshing stopped at options.budgetBytes: how far it got.
+    bool overBudget = false;
+    size_t trianglesAtStop = 0;
+    double fractionAtStop = 0; // of the blocks
 };
 
 class MarchingCubesMesher {

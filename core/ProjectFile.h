@@ -20,7 +20,8 @@ namespace strata {
 
 inline constexpr const char* kProjectFormatName = "strata-project";
 inline constexpr int kProjectFormatVersion = 1;
-// The density grid and the mesher's scratch must fit here; bigger grids are refused with the size.
+// The largest density grid a project may have, whatever the machine: a format limit that keeps every
+// sample index in 32 bits on the GPU. What a build may use on this machine is core/BuildBudget.h's.
 inline constexpr double kGridMemoryBudgetBytes = 4.0 * 1024 * 1024 * 1024;
 // Project files are small; anything larger is not one.
 inline constexpr qint64 kMaxProjectFileBytes = 64 * 1024 * 1024;

@@ -331,8 +331,8 @@ std::vector<Diagnostic> validateProject(const Project& p)
         errors.push_back(
             {QStringLiteral("grid"),
              QStringLiteral(
-                 "%1 x %2 x %3 blocks of %4^3 voxels would need %5 GiB for the density grid and the "
-                 "mesher; the budget is %6 GiB (lower grid.voxelsPerBlock or the block counts)")
+                 "%1 x %2 x %3 blocks of %4^3 voxels would need %5 GiB for the density grid alone; a "
+                 "project's grid may take at most %6 GiB (lower grid.voxelsPerBlock or the block counts)")
                  .arg(g.blocksX)
                  .arg(g.blocksY)
                  .arg(g.blocksZ)

@@ -174,14 +174,22 @@ std::optional<QString> writeFileAtomically(
     const QString& path, const QByteArray& bytes,
     const std::function<std::optional<QString>(const QString& target)>& beforeReplace)
 {
+    return writeFileAtomically(
+        path, bytes.size(), [&bytes](QIODevice& file) { return file.write(bytes) == bytes.size(); },
+        beforeReplace);
+}
+
+std::optional<QString> writeFileAtomically(
+    const QString& path, qint64 expectedBytes, const std::function<bool(QIODevice& file)>& write,
+    const std::function<std::optional<QString>(const QString& target)>& beforeReplace)
+{
     if (auto refused = checkReplaceable(path)) return refused;
     const QString target = replacementTarget(path);
     QString error;
     const QString temporary = createTemporaryBeside(target, error);
     if (temporary.isEmpty()) return error;
     QFile file(temporary);
-    bool ok = file.open(QIODevice::WriteOnly | QIODevice::Truncate) && file.write(bytes) == bytes.size() &&
-              file.flush();
+    bool ok = file.open(QIODevice::WriteOnly | QIODevice::Truncate) && write(file) && file.flush();
     // The data must be on disk before the rename makes it the file: a crash right after must not leave
     // an empty "new" file (ext4 delayed allocation).
     ok = ok && ::fsync(file.handle()) == 0;
@@ -190,7 +198,7 @@ std::optional<QString> writeFileAtomically(
     ok = ok && file.error() == QFileDevice::NoError;
     if (!ok) {
         QFile::remove(temporary);
-        return QStringLiteral("%1: not written: %2").arg(path, writeFailureReason(target, bytes.size(), why));
+        return QStringLiteral("%1: not written: %2").arg(path, writeFailureReason(target, expectedBytes, why));
     }
     if (beforeReplace)
         if (auto stop = beforeReplace(target)) {

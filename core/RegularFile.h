@@ -9,6 +9,7 @@
 // names colliding), a full disk (a truncated file reported as written).
 
 #include <QByteArray>
+#include <QIODevice>
 #include <QString>
 
 #include <functional>
@@ -45,6 +46,13 @@ std::optional<QString> replaceWith(const QString& temporary, const QString& targ
 // checking every write, the flush and the close, then `beforeReplace` (may be empty; a message stops
 // the save), then replaceWith. On any failure the old file is untouched and no temporary is left.
 std::optional<QString> writeFileAtomically(const QString& path, const QByteArray& bytes,
+                                           const std::function<std::optional<QString>(const QString& target)>&
+                                               beforeReplace = {});
+
+// The same with the contents written by `write` in pieces (false: a write failed), so that a large file
+// is never whole in memory; `expectedBytes` is for the message when the disk fills.
+std::optional<QString> writeFileAtomically(const QString& path, qint64 expectedBytes,
+                                           const std::function<bool(QIODevice& file)>& write,
                                            const std::function<std::optional<QString>(const QString& target)>&
                                                beforeReplace = {});
 

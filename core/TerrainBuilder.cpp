@@ -1,8 +1,10 @@
 #include "TerrainBuilder.h"
 
 #include "AmbientOcclusion.h"
+#include "BuildBudget.h"
 #include "DensityEvaluation.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace strata {
@@ -19,6 +21,13 @@ bool TerrainBuilder::buildMesh(const Project& project, Mesh& out, TerrainBuildSt
     density_.emplace(project.density);
     const GridGeometry geometry = GridGeometry::fromSettings(project.grid);
     stats.voxels = size_t(geometry.cells().x) * size_t(geometry.cells().y) * size_t(geometry.cells().z);
+    stats.error.clear();
+    const double budget = budgetBytes_ > 0 ? budgetBytes_ : buildBudgetBytes();
+    if (auto refused = checkBuildBudget(project, *density_, budget, threads)) {
+        stats.error = *refused;
+        out.clear();
+        return false;
+    }
 
     auto t0 = std::chrono::steady_clock::now();
     evaluateDensity(*density_, geometry, field_, threads, cancel);
@@ -26,10 +35,20 @@ bool TerrainBuilder::buildMesh(const Project& project, Mesh& out, TerrainBuildSt
     if (cancelled(cancel)) return false;
 
     t0 = std::chrono::steady_clock::now();
-    const MeshStats ms = mesher_.meshInto(
-        field_, {threads, project.grid.voxelsPerBlock, cancel, project.mesh.interpolation}, out);
+    const MeshStats ms =
+        mesher_.meshInto(field_,
+                         {threads, project.grid.voxelsPerBlock, cancel, project.mesh.interpolation,
+                          std::max(budget - gridFixedBytes(project.grid), 1.0)},
+                         out);
     stats.meshMs = msSince(t0);
     stats.blocks = ms.blocks;
+    stats.droppedTriangles = ms.droppedTriangles;
+    if (ms.overBudget) {
+        stats.error = meshOverBudgetMessage(project, budget, ms.trianglesAtStop, ms.fractionAtStop);
+        // The samples are the budget's too: a builder that keeps them would hold them until its next build.
+        field_ = ScalarField{};
+        return false;
+    }
     return !cancelled(cancel);
 }
 
@@ -46,8 +65,7 @@ bool TerrainBuilder::buildOcclusion(const Project& project, Mesh& mesh, TerrainB
 TerrainBuildStats TerrainBuilder::build(const Project& project, Mesh& out, int threads)
 {
     TerrainBuildStats stats;
-    buildMesh(project, out, stats, threads);
-    buildOcclusion(project, out, stats, threads);
+    if (buildMesh(project, out, stats, threads)) buildOcclusion(project, out, stats, threads);
     return stats;
 }
 

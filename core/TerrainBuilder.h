@@ -10,6 +10,8 @@
 #include "Project.h"
 #include "ScalarField.h"
 
+#include <QString>
+
 #include <optional>
 
 namespace strata {
@@ -20,12 +22,18 @@ struct TerrainBuildStats {
     double aoMs = 0;
     size_t voxels = 0;
     size_t blocks = 0;
+    size_t droppedTriangles = 0; // of non-finite samples (MeshStats)
+    // Why the build was refused (core/BuildBudget.h: over the memory budget, naming the parameters that
+    // drive its size); empty when it was not. A refused build leaves the output mesh empty.
+    QString error;
     double totalMs() const { return densityMs + meshMs + aoMs; }
 };
 
 class TerrainBuilder {
 public:
-    // Density and marching cubes (out.ao left empty); false when cancelled, out then unspecified.
+    // Density and marching cubes (out.ao left empty); false when cancelled or refused (stats.error says
+    // why), out then unspecified. The memory budget (core/BuildBudget.h) is checked before sampling and
+    // while meshing.
     bool buildMesh(const Project& project, Mesh& out, TerrainBuildStats& stats, int threads = 0,
                    const CancelFlag* cancel = nullptr);
     // Ambient occlusion of the mesh the last buildMesh made, from the same field; false when cancelled.
@@ -35,8 +43,11 @@ public:
     TerrainBuildStats build(const Project& project, Mesh& out, int threads = 0);
 
     const ScalarField& field() const { return field_; }
+    // The memory budget of this builder's builds; 0 (the default): buildBudgetBytes(), read per build.
+    void setBudgetBytes(double bytes) { budgetBytes_ = bytes; }
 
 private:
+    double budgetBytes_ = 0;
     ScalarField field_;
     MarchingCubesMesher mesher_;
     std::optional<DensityKernel> density_;

@@ -1,5 +1,8 @@
 #include "GpuTerrainMesher.h"
 
+#include "BuildBudget.h"
+#include "DensityKernel.h"
+
 #include "AmbientOcclusion.h"
 #include "GlDriver.h"
 #include "MarchingCubesTables.h"
@@ -324,6 +327,12 @@ int GpuTerrainMesher::request(const Project& project)
     if (build_.active && build_.keys == keys) return int(build_.rebuilt.size());
     if (build_.fence) glDeleteSync(build_.fence);
     build_ = Build{};
+    refusal_.clear();
+    if (auto refused = checkBuildBudget(project, DensityKernel(project.density), budget())) {
+        refusal_ = refused->toStdString();
+        return 0;
+    }
+    requested_ = project;
     if (!configure(project)) return -1;
     if (!sameLayout) {
         state_.assign(size_t(blockCount), BlockState{});
@@ -656,6 +665,22 @@ bool GpuTerrainMesher::collect(bool wait)
         vertexNeed[size_t(b)] = build_.vertices[size_t(b)] + build_.vertices[size_t(b)] / 8 + 64;
         indexNeed[size_t(b)] = build_.indices[size_t(b)] + build_.indices[size_t(b)] / 8 + 384;
     }
+    // The grown back pool (with its room to grow by half) beside the front pool, the field and the scratch.
+    double vertices = 0, indices = 0;
+    for (size_t b = 0; b < n; ++b) {
+        vertices += vertexNeed[b];
+        indices += indexNeed[b];
+    }
+    const double bytes = 1.5 * (vertices * sizeof(TerrainVertex) + indices * sizeof(uint32_t)) +
+                         double(front_.vertexCapacity * sizeof(TerrainVertex) + front_.indexCapacity * sizeof(uint32_t)) +
+                         double(fieldBytes_ + coarseBytes_ + limits_.scratchBytes);
+    if (bytes > budget() && requested_) {
+        size_t triangles = 0;
+        for (size_t b = 0; b < n; ++b) triangles += build_.indices[b] / 3;
+        refusal_ = meshOverBudgetMessage(*requested_, budget(), triangles, 1.0).toStdString();
+        build_ = Build{}; // the front pool, the last whole mesh, stays drawn
+        return false;
+    }
     const std::vector<Range> oldRanges = build_.ranges;
     layoutBackPool(vertexNeed, indexNeed, &back_, &oldRanges, copy);
     build_.queue = overflow;
@@ -741,6 +766,11 @@ Mesh GpuTerrainMesher::readBack() const
     }
     glBindBuffer(GL_COPY_READ_BUFFER, 0);
     return m;
+}
+
+double GpuTerrainMesher::budget() const
+{
+    return budgetBytes_ > 0 ? budgetBytes_ : buildBudgetBytes();
 }
 
 void GpuTerrainMesher::releasePool(Pool& pool)

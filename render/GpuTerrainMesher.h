@@ -33,6 +33,7 @@
 #include <epoxy/gl.h>
 
 #include <chrono>
+#include <optional>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -69,9 +70,15 @@ public:
     void setLimits(const Limits& limits) { limits_ = limits; }
 
     // Starts making the project's terrain, superseding a request in progress; returns how many blocks
-    // must be rebuilt (0: the current mesh is already the project's), -1 with error() set when this
-    // driver cannot hold the grid.
+    // must be rebuilt (0: the current mesh is already the project's, or the build was refused), -1 with
+    // error() set when this driver cannot hold the grid.
     int request(const Project& project);
+    // Why the last request was refused, or stopped, for the memory budget (core/BuildBudget.h): empty when
+    // it was not. Checked before anything is allocated and again when the pools must grow; the mesh drawn
+    // stays the last whole one.
+    const std::string& refusal() const { return refusal_; }
+    // This mesher's budget; 0 (the default): buildBudgetBytes(), read per request.
+    void setBudgetBytes(double bytes) { budgetBytes_ = bytes; }
     // Rebuilds one block of the current request (benchmarks, tests).
     void rebuildBlock(int block);
     // Dispatches pending blocks for about `budgetMs` of this thread's time and swaps in a finished mesh;
@@ -137,6 +144,10 @@ private:
 
     Limits limits_;
     std::string error_;
+    std::string refusal_;
+    double budgetBytes_ = 0;
+    std::optional<Project> requested_; // for the refusal message, when the pools outgrow the budget
+    double budget() const;
     GpuDensity density_;
     // Whether the passes read the field through a buffer texture (Limits::fieldReads).
     bool fieldFromTexels() const;

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 # Core unit tests link only strata_core (and the bundled files, data only): no GL, no OpenImageIO start-up cost.
 add_executable(strata_core_tests
   core/AmbientOcclusionTest.cpp
+  core/BuildBudgetTest.cpp
   core/DensityTest.cpp
   core/FileOnDiskTest.cpp
   core/MarchingCubesTest.cpp

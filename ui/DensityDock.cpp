@@ -1,5 +1,7 @@
 #include "DensityDock.h"
 
+#include "BuildBudget.h"
+
 #include "ProjectFile.h"
 #include "ScrollingDock.h"
 
@@ -61,20 +63,23 @@ void DensityDock::refresh(const Project& project)
     grid_->refresh(project);
     mesh_->refresh(project);
     const GridSettings& g = project.grid;
-    const double mib = gridMemoryBytes(g) / (1024.0 * 1024.0);
     const long long voxels =
         (long long)g.blocksX * g.blocksY * g.blocksZ * g.voxelsPerBlock * g.voxelsPerBlock * g.voxelsPerBlock;
-    const bool over = gridMemoryBytes(g) > kGridMemoryBudgetBytes;
-    memory_->setText(tr("%1 x %2 x %3 blocks of %4^3: %L5 voxels, %6 MiB%7")
+    // What the grid takes before its first triangle against the machine's budget (core/BuildBudget.h);
+    // the mesh's own size is known only once the density is, and is checked by the build.
+    const double fixed = gridFixedBytes(g), budget = buildBudgetBytes();
+    const bool tooLarge = gridMemoryBytes(g) > kGridMemoryBudgetBytes;
+    const bool over = tooLarge || fixed > budget;
+    memory_->setText(tr("%1 x %2 x %3 blocks of %4^3: %L5 voxels, %6 before the mesh (budget %7)%8")
                          .arg(g.blocksX)
                          .arg(g.blocksY)
                          .arg(g.blocksZ)
                          .arg(g.voxelsPerBlock)
                          .arg(voxels)
-                         .arg(mib, 0, 'f', mib < 100 ? 1 : 0)
-                         .arg(over ? tr(" - over the %1 GiB budget: not meshed")
-                                         .arg(kGridMemoryBudgetBytes / (1024.0 * 1024 * 1024), 0, 'f', 0)
-                                   : QString()));
+                         .arg(formatBytes(fixed), formatBytes(budget))
+                         .arg(tooLarge ? tr(" - larger than a project's grid may be: not meshed")
+                              : over   ? tr(" - over the memory budget: not meshed")
+                                       : QString()));
     memory_->setStyleSheet(over ? QStringLiteral("color: #c0392b") : QString());
 }
 

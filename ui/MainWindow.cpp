@@ -12,6 +12,8 @@
 #include "ScreenshotExport.h"
 #include "StudioShortcuts.h"
 #include "TerrainRebuilder.h"
+#include "MemoryBudgetSetting.h"
+#include "BuildBudget.h"
 #include "TerrainViewport.h"
 #include "TextureLoader.h"
 #include "TexturesDock.h"
@@ -153,6 +155,22 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
                 viewport_->setMesh(std::move(mesh));
             });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
+    auto meshRefused = [this](const QString& reason) {
+        busy_->setVisible(rebuilder_->busy());
+        if (rebuilder_->busy()) return; // a newer edit is being built: its outcome will say
+        const bool hadMesh = meshesShown_ > 0;
+        // The viewport says it where the artist looks; the status bar holds the whole reason.
+        rebuilding_->setRefusal(hadMesh ? tr("Not rebuilt: over the memory budget (Edit > Memory Budget...). "
+                                             "The previous mesh is shown; the status bar says why.")
+                                        : tr("Not built: over the memory budget (Edit > Memory Budget...). "
+                                             "The status bar says why."));
+        if (glFailure_.isEmpty())
+            meshLabel_->setText(tr("%1: not built, over the memory budget").arg(documentName()));
+        notify(hadMesh ? tr("Terrain not rebuilt (the last mesh stays): %1").arg(reason)
+                       : tr("Terrain not built: %1").arg(reason));
+    };
+    connect(rebuilder_, &TerrainRebuilder::refused, this, meshRefused);
+    connect(viewport_, &TerrainViewport::gpuMeshRefused, this, meshRefused);
     connect(viewport_, &TerrainViewport::cpuMeshNeeded, rebuilder_, &TerrainRebuilder::request);
     // Said at once, not when the worker starts: the note must be up before any frame of the old mesh.
     connect(viewport_, &TerrainViewport::cpuMeshNeeded, this,
@@ -354,6 +372,14 @@ void MainWindow::createMenus()
                                                            QKeySequence(Qt::CTRL | Qt::Key_Y)}));
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    QAction* budget = edit->addAction(tr("Memory &Budget..."), this, [this] {
+        if (!askMemoryBudget(this)) return;
+        notify(tr("Memory budget for terrain builds: %1").arg(formatBytes(buildBudgetBytes())));
+        density_->refresh(project());
+        viewport_->requestTerrain(project()); // a build the old budget refused is tried again
+    });
+    budget->setObjectName(QStringLiteral("actionMemoryBudget"));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QAction* frame = view->addAction(tr("&Frame All"), viewport_, &TerrainViewport::frameAll);
@@ -1012,6 +1038,7 @@ void MainWindow::onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuil
     busy_->setVisible(rebuilder_->busy());
     if (!rebuilder_->busy()) rebuilding_->setStage(QString());
     ++meshesShown_;
+    if (noticeLabel_->toolTip().startsWith(tr("Terrain not"))) notify(QString()); // it is now
     triangles_ = mesh->triangleCount();
     lastRebuild_ = tr("%1 ms").arg(stats.totalMs(), 0, 'f', 0);
     if (glFailure_.isEmpty()) meshLabel_->setText(statistics(*mesh, stats));

@@ -19,13 +19,25 @@ RebuildIndicator::RebuildIndicator(QWidget* viewport)
 
 void RebuildIndicator::setStage(const QString& stage)
 {
-    if (stage == stage_) return;
+    if (stage == stage_ && !refusal_) return;
     stage_ = stage;
+    refusal_ = false;
     if (stage.isEmpty()) {
         hide();
         return;
     }
     setText(tr("Rebuilding the terrain: %1 \u2026 (the previous mesh is shown)").arg(stage));
+    adjustSize();
+    place();
+    show();
+    raise();
+}
+
+void RebuildIndicator::setRefusal(const QString& summary)
+{
+    stage_.clear();
+    refusal_ = true;
+    setText(summary);
     adjustSize();
     place();
     show();

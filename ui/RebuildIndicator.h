@@ -16,6 +16,9 @@ public:
     // Shows the stage under way ("meshing", "ambient occlusion"); an empty stage hides the note.
     void setStage(const QString& stage);
     const QString& stage() const { return stage_; }
+    // Shows why the last build was refused (the memory budget) until the next stage replaces it.
+    void setRefusal(const QString& summary);
+    bool showsRefusal() const { return refusal_; }
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -24,6 +27,7 @@ private:
     void place();
 
     QString stage_;
+    bool refusal_ = false;
 };
 
 } // namespace strata::ui

@@ -1,6 +1,7 @@
 #include "StudioApp.h"
 
 #include "MainWindow.h"
+#include "MemoryBudgetSetting.h"
 
 #include <QApplication>
 #include <QGuiApplication>
@@ -40,6 +41,7 @@ int runStudio(int& argc, char** argv, const QString& projectPath)
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("Strata"));
     QApplication::setOrganizationName(QStringLiteral("Strata"));
+    applyStoredMemoryBudget(); // before the first build
     MainWindow window;
     // A first start opens on most of the screen (the docks need room); later starts restore the last size.
     if (!QSettings().contains(QStringLiteral("window/geometry"))) {

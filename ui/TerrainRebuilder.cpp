@@ -73,6 +73,16 @@ void TerrainRebuilder::run()
         TerrainBuildStats stats;
         auto mesh = std::make_shared<Mesh>();
         bool whole = builder.buildMesh(project, *mesh, stats, 0, &cancel_);
+        if (!stats.error.isEmpty()) {
+            {
+                std::lock_guard lock(mutex_);
+                building_ = false;
+                if (quit_) return;
+            }
+            QMetaObject::invokeMethod(
+                this, [this, reason = stats.error] { Q_EMIT refused(reason); }, Qt::QueuedConnection);
+            continue;
+        }
         if (whole) {
             post(false, std::make_shared<const Mesh>(*mesh), stats); // a copy: AO is written next
             whole = builder.buildOcclusion(project, *mesh, stats, 0, &cancel_);

@@ -33,6 +33,9 @@ Q_SIGNALS:
     void started();
     void meshReady(std::shared_ptr<const strata::Mesh> mesh, strata::TerrainBuildStats stats);
     void finished(std::shared_ptr<const strata::Mesh> mesh, strata::TerrainBuildStats stats);
+    // The build was refused (over the memory budget): why, naming the parameters. No mesh follows; the
+    // viewport keeps the last good one.
+    void refused(const QString& reason);
 
 private:
     void run();

@@ -198,6 +198,7 @@ void TerrainViewport::requestTerrain(const Project& project)
         Q_EMIT cpuMeshNeeded(project);
         return;
     }
+    if (!gpu_->refusal().empty()) Q_EMIT gpuMeshRefused(QString::fromStdString(gpu_->refusal()));
     if (blocks > 0) {
         Q_EMIT gpuMeshStarted();
         gpuTimer_->start();
@@ -211,6 +212,8 @@ void TerrainViewport::stepGpuMesher()
     const bool busy = gpu_->busy();
     doneCurrent();
     if (!busy) gpuTimer_->stop();
+    if (!busy && !swapped && !gpu_->refusal().empty())
+        Q_EMIT gpuMeshRefused(QString::fromStdString(gpu_->refusal()));
     if (swapped) {
         update();
         Q_EMIT gpuMeshReady(gpu_->stats());

@@ -39,6 +39,8 @@ public:
     void requestTerrain(const Project& project);
     // A CPU mesh to draw (the CPU mesher's path).
     void setMesh(std::shared_ptr<const Mesh> mesh);
+    // The CPU mesh drawn (nullptr before the first, or while the GPU mesher draws).
+    const std::shared_ptr<const Mesh>& mesh() const { return mesh_; }
     bool usesGpuMesher() const { return gpuMeshing_; }
     void setCamera(const CameraSettings& camera);
     const CameraSettings& camera() const { return frame_.camera; }
@@ -79,6 +81,9 @@ Q_SIGNALS:
     void mesherChosen(bool gpu, const QString& reason);
     // The CPU mesher must make this project's terrain.
     void cpuMeshNeeded(const strata::Project& project);
+    // The GPU mesher refused or stopped a build for the memory budget (core/BuildBudget.h); the mesh
+    // drawn stays the last whole one.
+    void gpuMeshRefused(const QString& reason);
     // The GPU mesher started a request, and finished one (its mesh is drawn now).
     void gpuMeshStarted();
     void gpuMeshReady(const strata::render::GpuMeshStats& stats);

@@ -10,7 +10,12 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <memory>
 #include <vector>
@@ -426,6 +431,92 @@ TEST(CliHostile, ParametersWhoseFunctionIsUndefinedAreRefused)
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains("density.epsilon")) << r.err.toStdString();
     EXPECT_FALSE(QFileInfo::exists(dir.filePath("m.obj")));
+}
+
+} // namespace
+
+// ---- one memory budget for a build (core/BuildBudget.h)
+
+namespace {
+
+// The bundled rock with its finest octave made finer than the voxels and strong: 13 KB of JSON whose
+// mesh has surface in nearly every cell. At 128 voxels a block it would need tens of GB.
+const QStringList kHighFrequency = {"--set", "density.octaves[4].frequency=40", "--set",
+                                    "density.octaves[4].amplitude=6"};
+
+// The largest resident set of any child this test process has waited for, in bytes.
+double peakChildRss()
+{
+    rusage usage{};
+    ::getrusage(RUSAGE_CHILDREN, &usage);
+    return double(usage.ru_maxrss) * 1024.0;
+}
+
+TEST(CliBudget, AHighFrequencyProjectIsRefusedUnder2GBWithTheDefaultBudget)
+{
+    const double physical = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGESIZE));
+    if (physical / 4 > 64.0 * 1024 * 1024 * 1024)
+        GTEST_SKIP() << "this machine's default budget could hold the mesh";
+    QTemporaryDir dir;
+    const CommandResult r = strata(QStringList{"mesh", kCascades, "-o", dir.filePath("m.ply"), "--set",
+                                               "grid.voxelsPerBlock=128"} +
+                                   kHighFrequency);
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("the mesh would hold about")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("density.octaves[4].frequency = 40")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("a quarter") || r.err.contains("the memory budget is")) << r.err.toStdString();
+    EXPECT_LT(peakChildRss(), 2.0e9) << "refused before the samples and the mesh were made";
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath("m.ply")));
+}
+
+TEST(CliBudget, TheBudgetIsAnOptionAndTheLimitsAreListed)
+{
+    QTemporaryDir dir;
+    const CommandResult refused = strata(QStringList{"mesh", kCascades, "-o", dir.filePath("m.obj"),
+                                                     "--memory-budget", "256MiB"} +
+                                         kHighFrequency);
+    EXPECT_EQ(refused.exitCode, 1);
+    EXPECT_TRUE(refused.err.contains("the memory budget is 256 MiB")) << refused.err.toStdString();
+    EXPECT_TRUE(refused.err.contains("grid.voxelsPerBlock = 48")) << refused.err.toStdString();
+
+    const CommandResult fits = strata(QStringList{"mesh", kCascades, "-o", dir.filePath("m.obj"),
+                                                  "--memory-budget", "1GiB"} +
+                                      kCoarse);
+    EXPECT_EQ(fits.exitCode, 0) << fits.err.toStdString();
+
+    const CommandResult env = strata(QStringList{"mesh", kCascades, "-o", dir.filePath("e.obj")} + kHighFrequency,
+                                     {"STRATA_MEMORY_BUDGET=300MiB"});
+    EXPECT_EQ(env.exitCode, 1);
+    EXPECT_TRUE(env.err.contains("the memory budget is 300 MiB")) << env.err.toStdString();
+
+    const CommandResult bad = strata({"mesh", kCascades, "-o", dir.filePath("m.obj"), "--memory-budget", "lots"});
+    EXPECT_EQ(bad.exitCode, 2);
+    EXPECT_TRUE(bad.err.contains("--memory-budget: 'lots' is not a size")) << bad.err.toStdString();
+
+    // validate says a valid file cannot be built here, and still calls it valid.
+    const CommandResult validate =
+        strata(QStringList{"validate", kCascades, "--memory-budget", "256MiB"} + kHighFrequency);
+    EXPECT_EQ(validate.exitCode, 0);
+    EXPECT_TRUE(validate.err.contains("warning: cannot be built here")) << validate.err.toStdString();
+
+    const CommandResult limits = strata({"help", "limits"});
+    EXPECT_EQ(limits.exitCode, 0);
+    for (const char* line : {"64 MiB", "memory budget of a terrain build", "one texture image", "an exported image"})
+        EXPECT_TRUE(limits.out.contains(QLatin1String(line))) << line << "\n" << limits.out.toStdString();
+}
+
+TEST(CliBudget, RenderRefusesOnEitherMesherAndWritesNothing)
+{
+    QTemporaryDir dir;
+    for (const char* mesher : {"cpu", "gpu"}) {
+        const QString out = dir.filePath(QStringLiteral("x-%1.png").arg(QLatin1String(mesher)));
+        const CommandResult r = strata(QStringList{"render", kCascades, "-o", out, "--size", "64x64", "--mesher",
+                                                   mesher, "--memory-budget", "256MiB"} +
+                                       kHighFrequency);
+        EXPECT_EQ(r.exitCode, 1) << mesher << r.err.toStdString();
+        EXPECT_TRUE(r.err.contains("the mesh would hold about")) << mesher << r.err.toStdString();
+        EXPECT_FALSE(QFileInfo::exists(out));
+    }
 }
 
 } // namespace

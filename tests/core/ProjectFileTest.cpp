@@ -291,7 +291,7 @@ TEST(ProjectFile, BadFieldsAreReportedByJsonPath)
              r.insert("grid",
                       QJsonObject{{"blocksX", 64}, {"blocksY", 64}, {"blocksZ", 64}, {"voxelsPerBlock", 64}});
          },
-         "would need 256.4 GiB for the density grid and the mesher; the budget is 4 GiB"},
+         "would need 256.4 GiB for the density grid alone; a project's grid may take at most 4 GiB"},
         {"duplicate texture sets",
          [](QJsonObject& r) {
              r.insert("textureSets", QJsonArray{QJsonObject{{"name", "a"}}, QJsonObject{{"name", "a"}}});

@@ -143,7 +143,7 @@ private Q_SLOTS:
         QVERIFY(radius && !radius->isVisibleTo(&w));
         auto* memory = w.findChild<QLabel*>(QStringLiteral("gridMemory"));
         QVERIFY(memory);
-        QVERIFY2(memory->text().contains(QLatin1String("31.5 MiB")), qPrintable(memory->text()));
+        QVERIFY2(memory->text().contains(QLatin1String("39.3 MiB before the mesh")), qPrintable(memory->text()));
         spinBoxOf(w, "grid.voxelsPerBlock")->setValue(64);
         QVERIFY2(memory->text().contains(QLatin1String("64^3")), qPrintable(memory->text()));
     }

@@ -3,6 +3,7 @@
 // the README names work; the docks do not jump or change under the wheel; the viewport says when it
 // rebuilds and draws no frame of the stale mesh first.
 
+#include "BuildBudget.h"
 #include "ExportDialog.h"
 #include "GuiTestSettings.h"
 #include "MainWindow.h"
@@ -272,6 +273,39 @@ private Q_SLOTS:
         QVERIFY2(!stagesAtFrames.contains(QStringLiteral("density and mesh")),
                  qPrintable(stagesAtFrames.join(QStringLiteral(" | "))));
         QVERIFY(!stagesAtFrames.isEmpty()); // the new mesh was drawn
+    }
+
+    // A build over the memory budget is refused with the reason in the status bar; the last good mesh
+    // stays on screen, and the next edit that fits builds again and clears the message.
+    void aBuildOverTheMemoryBudgetKeepsTheLastMesh()
+    {
+        strata::setBuildBudgetBytes(32.0 * 1024 * 1024);
+        MainWindow w;
+        w.resize(900, 600);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(kSphere));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 60000);
+        const QString before = w.meshStatus();
+        const int shown = w.meshesShown();
+        w.document()->edit(QStringLiteral("fine noise"), [](strata::Project& p) {
+            p.density.octaves.push_back({0, 40.0f, 6.0f, strata::NoiseTarget::Density, {}});
+        });
+        QTRY_VERIFY_WITH_TIMEOUT(w.notice().contains(QLatin1String("Terrain not rebuilt")), 60000);
+        QVERIFY2(w.notice().contains(QLatin1String("density.octaves[")), qPrintable(w.notice()));
+        // Said over the viewport too, where the artist looks, and the mesh drawn is the old one.
+        QVERIFY(w.rebuildIndicator()->showsRefusal() && w.rebuildIndicator()->isVisible());
+        QVERIFY2(w.rebuildIndicator()->text().contains(QLatin1String("previous mesh is shown")),
+                 qPrintable(w.rebuildIndicator()->text()));
+        QVERIFY2(w.meshStatus().contains(QLatin1String("over the memory budget")), qPrintable(w.meshStatus()));
+        QCOMPARE(w.meshesShown(), shown);
+        QVERIFY(w.viewport()->mesh() && w.viewport()->mesh()->triangleCount() > 0);
+        w.document()->undoStack()->undo();
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshesShown() > shown, 60000);
+        QTRY_VERIFY(w.rebuildIndicator()->isHidden());
+        QCOMPARE(w.meshStatus().section(QLatin1Char('|'), 0, 1), before.section(QLatin1Char('|'), 0, 1));
+        QVERIFY2(!w.notice().contains(QLatin1String("Terrain not rebuilt")), qPrintable(w.notice()));
+        strata::setBuildBudgetBytes(0);
     }
 
     // Scrolling a dock with the wheel over an unfocused combo scrolls the dock, never the combo.
