@@ -154,14 +154,18 @@ struct Reader {
     }
 };
 
-// Sections of the document that must be objects when present ("density", "grid", ...).
+// Sections of the document that must be objects when present: every object on the way to a parameter
+// ("density", "grid", ..., and "materials.camera" inside "materials"). A section that is not an object
+// would hide its parameters from the reader and, on save, from the writer (json::set does not cross it).
 const QSet<QString>& sectionNames()
 {
     static const QSet<QString> sections = [] {
         QSet<QString> s;
         for (const auto& p : projectParams()) {
             const QString key = toQString(p.key);
-            s.insert(key.left(key.indexOf(QLatin1Char('.'))));
+            for (qsizetype dot = key.indexOf(QLatin1Char('.')); dot > 0;
+                 dot = key.indexOf(QLatin1Char('.'), dot + 1))
+                s.insert(key.left(dot));
         }
         return s;
     }();
@@ -237,7 +241,7 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
                     .arg(json::describe(saved)));
 
     for (const QString& section : sectionNames()) {
-        const QJsonValue v = root.value(section);
+        const QJsonValue v = json::get(root, *json::splitPath(section));
         if (!v.isUndefined() && !v.isObject())
             r.error(section, QStringLiteral("expected an object, got %1").arg(json::describe(v)));
     }

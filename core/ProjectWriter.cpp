@@ -33,11 +33,18 @@ QJsonValue number(double d)
 }
 
 // Bundled images (Qt resources, ":/...") are the same in every build wherever the project goes: kept
-// verbatim, never made relative to a folder. Files are stored relative to the folder written against.
+// verbatim, never made relative to a folder. Files are stored relative to the folder written against,
+// unless that relative path would read back as something else: a file or folder whose name starts with
+// ':' ("/proj/:x" is ":x" from /proj, a bundled path; "/:/x" is "../:/x", an older build's corrupted
+// bundled path) is stored absolute.
 QString storedPath(const QString& path, const std::optional<QDir>& base)
 {
     if (path.isEmpty() || isBundledPath(path) || !base) return path;
-    return base->relativeFilePath(path);
+    const QString relative = base->relativeFilePath(path);
+    if (resolveStoredPath(relative, base->absolutePath(), QString()) !=
+        QDir::cleanPath(base->absoluteFilePath(path)))
+        return path;
+    return relative;
 }
 
 template <class Owner> QJsonValue toJson(const FieldDef<Owner>& f, const Owner& o, const std::optional<QDir>& base)

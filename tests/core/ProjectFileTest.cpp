@@ -1,6 +1,7 @@
 // Project files: round trips, unknown keys, versions, every kind of bad input, atomic saves.
 
 #include "ProjectFile.h"
+#include "JsonPath.h"
 #include "ParamTable.h"
 
 #include <QDir>
@@ -430,6 +431,60 @@ TEST(ProjectFile, ATriplanarSlotNamingNoSetIsAWarningThatListsTheSets)
         << r.warnings[0].message.toStdString();
     EXPECT_TRUE(r.warnings[0].message.contains(QStringLiteral("rock, moss")))
         << r.warnings[0].message.toStdString();
+}
+
+} // namespace
+} // namespace strata
+
+namespace strata {
+namespace {
+
+// A section inside a section was taken for an unknown key: {"materials": {"camera": 5}} loaded with a
+// warning, and a save then dropped every materials.camera value (the writer cannot put
+// "materials.camera.yaw" inside a number). tests/fuzz's check that a saved document holds every
+// parameter aborts on it (tests/fuzz/corpus/regression-nested-section-not-an-object.strata.json).
+TEST(ProjectFile, ASectionInsideASectionMustBeAnObject)
+{
+    for (const QJsonValue& bad :
+         {QJsonValue(5), QJsonValue(QJsonArray{1}), QJsonValue("camera"), QJsonValue()}) {
+        const ProjectLoad r = loadWith([&](QJsonObject& root) {
+            root.insert("materials", QJsonObject{{"camera", bad}, {"wipePosition", 0.25}});
+        });
+        EXPECT_FALSE(r.ok()) << json::describe(bad).toStdString();
+        EXPECT_TRUE(errorsOf(r).contains(
+            QStringLiteral("materials.camera: expected an object, got %1").arg(json::describe(bad))))
+            << errorsOf(r).toStdString();
+    }
+}
+
+// A texture whose path relative to the project's folder starts with ':' was written so and read back as
+// a bundled image (":x.png"), or as an older build's corrupted bundled path ("../:/y.png" -> ":/y.png").
+// tests/fuzz's check that a saved project loads as the same project aborts on it
+// (tests/fuzz/corpus/regression-colon-*.strata.json).
+TEST(ProjectFile, FilesNamedWithAColonStayFilesThroughASave)
+{
+    QTemporaryDir dir;
+    const QString projects = dir.filePath("projects");
+    ASSERT_TRUE(QDir().mkpath(projects));
+    const QString path = projects + QStringLiteral("/p.strata.json");
+    Project p = Project::defaults();
+    p.textureSets.push_back({});
+    applyDefaults(textureSetFields(), p.textureSets[0]);
+    p.textureSets[0].name = QStringLiteral("colons");
+    p.textureSets[0].albedo = projects + QStringLiteral("/:x.png");    // a file named ":x.png" beside it
+    p.textureSets[0].normal = dir.path() + QStringLiteral("/:/y.png"); // in a folder named ":" above it
+    p.textureSets[0].height = projects + QStringLiteral("/tex/h.png"); // a plain one stays relative
+    ASSERT_EQ(saveProject(p, path), std::nullopt);
+    const QJsonObject saved = QJsonDocument::fromJson(readAll(path)).object();
+    const QJsonObject set = saved.value("textureSets").toArray().at(0).toObject();
+    EXPECT_EQ(set.value("albedo").toString(), p.textureSets[0].albedo);
+    EXPECT_EQ(set.value("normal").toString(), p.textureSets[0].normal);
+    EXPECT_EQ(set.value("height").toString(), QStringLiteral("tex/h.png"));
+    const ProjectLoad r = loadProject(path);
+    ASSERT_TRUE(r.ok()) << errorsOf(r).toStdString();
+    EXPECT_EQ(r.project->textureSets[0].albedo, p.textureSets[0].albedo);
+    EXPECT_EQ(r.project->textureSets[0].normal, p.textureSets[0].normal);
+    EXPECT_EQ(r.project->textureSets[0].height, p.textureSets[0].height);
 }
 
 } // namespace
