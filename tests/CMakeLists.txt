@@ -26,6 +26,17 @@ include(GoogleTest)
 set(STRATA_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
 gtest_discover_tests(strata_core_tests DISCOVERY_TIMEOUT 60)
 
+# Kill during save: a child saving over one file is killed with SIGKILL 200 times; the file and its .bak
+# must each stay whole. The child is a helper of core alone (the CLI writes no projects).
+add_executable(strata_save_kill_helper core/SaveKillHelper.cpp)
+target_link_libraries(strata_save_kill_helper PRIVATE strata_core strata_warnings)
+add_executable(strata_save_kill_tests core/SaveKillLoopTest.cpp)
+target_link_libraries(strata_save_kill_tests PRIVATE strata_core GTest::gtest GTest::gtest_main strata_warnings)
+target_compile_definitions(strata_save_kill_tests PRIVATE
+  STRATA_SAVE_KILL_HELPER="$<TARGET_FILE:strata_save_kill_helper>")
+add_dependencies(strata_save_kill_tests strata_save_kill_helper)
+gtest_discover_tests(strata_save_kill_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+
 if(STRATA_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
