@@ -168,7 +168,7 @@ std::span<const ProjectParam> projectParams()
                      "orbit angle about +y (degrees)"),
         STRATA_FLOAT(P, "camera.pitch", camera.pitch, 15, -89.9, 89.9, -89, 89, 1, kAll,
                      "elevation above the horizon (degrees)"),
-        STRATA_FLOAT(P, "camera.distance", camera.distance, 11, 0.01, 1e4, 0.5, 50, 0.1, kAll,
+        STRATA_FLOAT(P, "camera.distance", camera.distance, 12.2, 0.01, 1e4, 0.5, 50, 0.1, kAll,
                      "distance from the target (world units)"),
         STRATA_FLOAT(P, "camera.fovY", camera.fovY, 45, 5, 120, 10, 100, 1, kAll,
                      "vertical field of view (degrees)"),
@@ -277,7 +277,7 @@ std::span<const BookmarkField> bookmarkFields()
         STRATA_FLOAT(CameraBookmark, "yaw", camera.yaw, 35, -360, 360, -180, 180, 1, kAll, "degrees about +y"),
         STRATA_FLOAT(CameraBookmark, "pitch", camera.pitch, 15, -89.9, 89.9, -89, 89, 1, kAll,
                      "degrees above the horizon"),
-        STRATA_FLOAT(CameraBookmark, "distance", camera.distance, 11, 0.01, 1e4, 0.5, 50, 0.1, kAll,
+        STRATA_FLOAT(CameraBookmark, "distance", camera.distance, 12.2, 0.01, 1e4, 0.5, 50, 0.1, kAll,
                      "from the target"),
         STRATA_FLOAT(CameraBookmark, "fovY", camera.fovY, 45, 5, 120, 10, 100, 1, kAll, "vertical field of view"),
     };
