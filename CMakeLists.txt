@@ -12,6 +12,8 @@ endif()
 option(STRATA_WERROR "Treat warnings as errors" OFF)
 option(STRATA_BUILD_TESTS "Build the test suite" ON)
 option(STRATA_BUILD_BENCH "Build the benchmarks" ON)
+# A small build of core and its libFuzzer targets only (tests/fuzz; clang): the "fuzz" preset, `make fuzz`.
+option(STRATA_FUZZ "Build only core and the fuzz targets" OFF)
 
 # x86-64-v2 (SSE4.2, 2009 on) lets the compiler use roundps and blends in the density and mesher loops
 # while still running on any x86-64 machine of the last fifteen years.
@@ -24,12 +26,13 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Test)
+if(STRATA_FUZZ)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+else()
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGLWidgets Test)
+endif()
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 
 set(CMAKE_AUTOMOC ON)
 
@@ -37,6 +40,17 @@ set(CMAKE_AUTOMOC ON)
 add_library(strata_warnings INTERFACE)
 target_compile_options(strata_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion $<$<BOOL:${STRATA_WERROR}>:-Werror>)
+
+if(STRATA_FUZZ)
+  add_subdirectory(core)
+  add_subdirectory(resources)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 
 add_subdirectory(shaders)
 add_subdirectory(core)

@@ -9,6 +9,7 @@ packages=(
   libglm-dev libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libopenimageio-dev libopencolorio-dev
   libgtest-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev llvm-14
   xvfb xauth fonts-dejavu-core
 )
 
