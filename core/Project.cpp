@@ -36,4 +36,23 @@ Project Project::defaults()
     return p;
 }
 
+void copyViewState(const Project& from, Project& to)
+{
+    to.camera = from.camera;
+    to.materials.camera = from.materials.camera;
+    to.view.mode = from.view.mode;
+    to.view.debug = from.view.debug;
+    // A wipe needs two panes: an undone "add pane" under a wipe turned on since takes the wipe with it.
+    to.materials.wipe = from.materials.wipe && to.materials.panes.size() >= 2;
+    to.materials.wipePosition = from.materials.wipePosition;
+}
+
+bool differsInViewStateOnly(const Project& a, const Project& b)
+{
+    if (a == b) return false;
+    Project viewOfA = b;
+    copyViewState(a, viewOfA);
+    return viewOfA == a;
+}
+
 } // namespace strata

@@ -33,4 +33,13 @@ struct Project {
     static Project defaults();
 };
 
+// The view's state, as opposed to the document's (docs/architecture.md, "Document state and view
+// state"): where the artist looks and how, never what the terrain or the materials are. The cameras,
+// the view shown (terrain or materials), the debug view and the A/B wipe. Saved with the project (an
+// image reopens on what it showed), but never an undo step, and a change of it alone does not make the
+// project modified. The one list of those fields.
+void copyViewState(const Project& from, Project& to);
+// Whether a and b differ in view state only.
+bool differsInViewStateOnly(const Project& a, const Project& b);
+
 } // namespace strata

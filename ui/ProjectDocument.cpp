@@ -19,7 +19,13 @@ public:
     {
     }
     void undo() override { doc_->apply(before_, false); }
-    void redo() override { doc_->apply(after_, false); }
+    // The first redo is the edit itself: it takes its view part too (a material layout shows the material
+    // view). Later ones, as every undo, leave the view as it is (core/Project.h, copyViewState).
+    void redo() override
+    {
+        doc_->apply(after_, first_);
+        first_ = false;
+    }
     int id() const override { return 1; } // every edit is this command; mergeWith decides
     bool mergeWith(const QUndoCommand* other) override
     {
@@ -35,6 +41,7 @@ private:
     Project before_, after_;
     QString key_;
     int gesture_;
+    bool first_ = true;
 };
 
 ProjectDocument::ProjectDocument(QObject* parent)
@@ -82,6 +89,12 @@ void ProjectDocument::edit(const QString& text, const std::function<void(Project
     // an edit that breaks one is refused with the rule, and the widgets go back to the project's value.
     if (const auto problems = validateProject(after); !problems.empty())
         return refuse(problems.front().toString());
+    // The view's state (core/Project.h: cameras, the view shown, the debug view, the wipe) is the
+    // project's too, but not an undo step: it changes as the cameras do.
+    if (differsInViewStateOnly(project_, after)) {
+        apply(after, true);
+        return;
+    }
     undo_.push(new ProjectEditCommand(this, project_, std::move(after), text, mergeKey, gesture_));
 }
 
@@ -119,14 +132,11 @@ void ProjectDocument::setMaterialCamera(const CameraSettings& camera)
     apply(after, true);
 }
 
-void ProjectDocument::apply(const Project& project, bool withCameras)
+void ProjectDocument::apply(const Project& project, bool withView)
 {
     Project before = project_;
     project_ = project;
-    if (!withCameras) {
-        project_.camera = before.camera;
-        project_.materials.camera = before.materials.camera;
-    }
+    if (!withView) copyViewState(before, project_);
     notifying_ = true;
     Q_EMIT changed(before, project_);
     notifying_ = false;

@@ -2,7 +2,9 @@
 // The open project as the studio edits it: the Project, the file it came from, and one QUndoStack. Every
 // edit is a command holding the project before and after, so undo and redo restore exactly what was
 // there; edits inside one gesture (a slider drag, a pillar drag) with the same key merge into one step.
-// The cameras are the view, not the scene: they change without commands, and undo leaves them alone.
+// The view's state (core/Project.h's copyViewState: the cameras, the view shown, the debug view, the
+// A/B wipe) is not the scene: it changes without commands, undo leaves it alone, and it alone does not
+// make the project modified.
 
 #include "Project.h"
 
@@ -58,8 +60,8 @@ Q_SIGNALS:
 
 private:
     friend class ProjectEditCommand;
-    // Sets the project (keeping the current cameras unless `withCameras`) and says so.
-    void apply(const Project& project, bool withCameras);
+    // Sets the project (keeping the current view state unless `withView`) and says so.
+    void apply(const Project& project, bool withView);
 
     Project project_;
     QString path_;

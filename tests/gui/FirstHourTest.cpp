@@ -10,6 +10,7 @@
 #include "ParamEditor.h"
 #include "PillarTopView.h"
 #include "PillarsDock.h"
+#include "ProjectFile.h"
 #include "ProjectFileNames.h"
 #include "RebuildIndicator.h"
 #include "RecoveryStore.h"
@@ -30,6 +31,9 @@
 #include <QScrollBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTimer>
+#include <QElapsedTimer>
+#include <QUndoStack>
 #include <QtTest>
 
 using strata::ui::MainWindow;
@@ -306,6 +310,99 @@ private Q_SLOTS:
         QCOMPARE(w.meshStatus().section(QLatin1Char('|'), 0, 1), before.section(QLatin1Char('|'), 0, 1));
         QVERIFY2(!w.notice().contains(QLatin1String("Terrain not rebuilt")), qPrintable(w.notice()));
         strata::setBuildBudgetBytes(0);
+    }
+
+    // Where the artist looks is view state: switching views, the debug view and the wipe are no undo
+    // steps and do not make the project modified, yet they are saved with it; undoing an edit leaves the
+    // view alone. A material layout is an edit of the panes (one step) that also shows the material view.
+    void viewStateIsNoUndoStepButIsSaved()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("view.strata.json"));
+        QVERIFY(QFile::copy(kSphere, path));
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openProject(path));
+        QUndoStack* undo = w.document()->undoStack();
+        QCOMPARE(undo->count(), 0);
+        auto action = [&w](const char* name) { return w.findChild<QAction*>(QLatin1String(name)); };
+        action("actionMaterialView")->trigger();
+        QCOMPARE(w.project().view.mode, strata::ViewMode::Materials);
+        action("actionWipe")->trigger();
+        QVERIFY(w.project().materials.wipe);
+        action("actionTerrainView")->trigger();
+        QCOMPARE(undo->count(), 0);
+        QVERIFY(!w.document()->isModified());
+
+        w.document()->edit(QStringLiteral("shelf"), [](strata::Project& p) { p.density.shelf = 2.5f; });
+        QCOMPARE(undo->count(), 1);
+        action("actionMaterialView")->trigger();
+        undo->undo(); // the shelf edit goes, the view stays
+        QCOMPARE(w.project().density.shelf, 5.0f);
+        QCOMPARE(w.project().view.mode, strata::ViewMode::Materials);
+        QVERIFY(w.project().materials.wipe);
+
+        action("actionTerrainView")->trigger();
+        action("actionMaterialPreset_figure8")->trigger();
+        QCOMPARE(w.project().view.mode, strata::ViewMode::Materials);
+        QCOMPARE(undo->count(), 1);
+        undo->undo();
+        QCOMPARE(w.project().view.mode, strata::ViewMode::Materials);
+
+        QVERIFY(w.saveAs(path));
+        const strata::ProjectLoad saved = strata::loadProject(path);
+        QVERIFY(saved.ok());
+        QCOMPARE(saved.project->view.mode, strata::ViewMode::Materials);
+        QVERIFY(saved.project->materials.wipe == w.project().materials.wipe);
+    }
+
+    // Menus and keys must not wait behind rebuilds: while a slider drags the density (every step a new
+    // rebuild, superseding the last) the GUI thread stays free. A probe timer measures the longest time
+    // the event loop did not come round; frames of this small project are part of it.
+    void theEventLoopStaysResponsiveWhileASliderDrivesRebuilds()
+    {
+        MainWindow w;
+        w.resize(760, 520); // a small viewport (320x580): frames are as cheap as they get here
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(kSphere));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000);
+
+        QElapsedTimer clock;
+        qint64 last = 0, longest = 0;
+        QTimer probe;
+        probe.setInterval(5);
+        connect(&probe, &QTimer::timeout, this, [&] {
+            const qint64 now = clock.elapsed();
+            longest = std::max(longest, now - last);
+            if (now - last > 100 && qEnvironmentVariableIsSet("STRATA_PROBE_LOG"))
+                qInfo("stall of %lld ms ending at %lld ms (last frame %.0f ms)", now - last, now,
+                      w.viewport()->lastFrameMs());
+            last = now;
+        });
+        clock.start();
+        probe.start();
+        const int shown = w.meshesShown();
+        w.document()->beginGesture();
+        for (int step = 1; step <= 20; ++step) {
+            w.document()->edit(QStringLiteral("radius"),
+                               [step](strata::Project& p) { p.density.radius = 0.5f + 0.01f * float(step); },
+                               QStringLiteral("density.radius"));
+            QTest::qWait(40);
+        }
+        w.document()->endGesture();
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshesShown() > shown && w.rebuildIndicator()->isHidden(), 60000);
+        probe.stop();
+        qInfo("longest event-loop stall during the drag and its rebuilds: %lld ms (viewport %dx%d, last frame %.0f ms)",
+              longest, w.viewport()->width(), w.viewport()->height(), w.viewport()->lastFrameMs());
+        // A frame budget (issue 12's default, 100 ms) with room for a loaded CI machine. Not met yet: each
+        // stall is one or two frames (a mesh, then the same mesh with its occlusion), and a frame of even
+        // this small viewport takes 250-500 ms on llvmpipe while the rebuild holds both cores. The frame
+        // budget of issue 12 (reduced resolution while something moves) is what brings it under; then this
+        // expected failure passes and must go.
+        QEXPECT_FAIL("", "issue 12: frames on llvmpipe exceed the frame budget during rebuilds", Continue);
+        QVERIFY2(longest < 400, qPrintable(QStringLiteral("the GUI thread was blocked for %1 ms").arg(longest)));
     }
 
     // Scrolling a dock with the wheel over an unfocused combo scrolls the dock, never the combo.
