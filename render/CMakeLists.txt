@@ -13,6 +13,7 @@ add_library(strata_render STATIC
   OffscreenRender.cpp
   SceneTarget.cpp
   ShaderProgram.cpp
+  TextureReduction.cpp
   TextureUpload.cpp
 )
 target_include_directories(strata_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -24,6 +25,6 @@ target_link_libraries(strata_render PUBLIC strata_core strata_shaders strata_res
 # Image files through OpenImageIO, apart from strata_render so that binaries which write no images do not
 # load OpenImageIO (DESIGN.md: ~0.4 s of start-up). Debian's OIIO CMake package is broken: pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
-add_library(strata_image STATIC ImageFile.cpp TextureImage.cpp TriplanarImages.cpp)
+add_library(strata_image STATIC ImageFile.cpp TextureCache.cpp TextureImage.cpp TriplanarImages.cpp)
 target_include_directories(strata_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_image PUBLIC strata_render PRIVATE PkgConfig::OIIO PkgConfig::OCIO strata_warnings)

@@ -1,16 +1,16 @@
 #include "TextureImage.h"
 
+#include "RegularFile.h"
+#include "TextureReduction.h"
+
 #include <OpenColorIO/OpenColorIO.h>
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <QFileInfo>
+
 #include <algorithm>
 #include <string_view>
-
-#include "RegularFile.h"
-
-#include <QFile>
-#include <QFileInfo>
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -22,11 +22,13 @@ QString qs(const std::string& s)
     return QString::fromStdString(s);
 }
 
-// Converts interleaved pixels from `colourSpace` to scene-linear in place; raw data is left alone.
-bool toSceneLinear(TextureImage& image, const QString& colourSpace, const ColourConfig& colour,
-                   QString& error)
+// The processor from `colourSpace` to scene-linear, or none when the pixels stay as they are (single-channel
+// maps are data, and so is a data colour space). False with `error` set when the space is unknown.
+bool sceneLinearProcessor(const QString& colourSpace, int channels, const ColourConfig& colour,
+                          OCIO::ConstCPUProcessorRcPtr& cpu, QString& error)
 {
-    if (image.channels < 3) return true; // single-channel maps are data
+    cpu.reset();
+    if (channels < 3) return true;
     try {
         auto cfg = colour.config();
         const std::string space = colourSpace.toStdString();
@@ -36,9 +38,7 @@ bool toSceneLinear(TextureImage& image, const QString& colourSpace, const Colour
             return false;
         }
         if (cfg->getColorSpace(space.c_str())->isData()) return true;
-        auto cpu = cfg->getProcessor(space.c_str(), OCIO::ROLE_SCENE_LINEAR)->getDefaultCPUProcessor();
-        OCIO::PackedImageDesc desc(image.pixels.data(), image.width, image.height, image.channels);
-        cpu->apply(desc);
+        cpu = cfg->getProcessor(space.c_str(), OCIO::ROLE_SCENE_LINEAR)->getDefaultCPUProcessor();
         return true;
     } catch (const std::exception& e) {
         error = QStringLiteral("converting from \"%1\": %2").arg(colourSpace, qs(e.what()));
@@ -46,7 +46,22 @@ bool toSceneLinear(TextureImage& image, const QString& colourSpace, const Colour
     }
 }
 
+// Source rows read per OIIO call for scanline files: about 4 MiB of floats, at most 64 rows. Small enough
+// that a cancel is seen within milliseconds and the band costs little beside the image, large enough that
+// the per-call overhead does not show.
+int scanlineBand(size_t rowFloats)
+{
+    return int(std::clamp<size_t>((size_t(4) << 20) / (rowFloats * sizeof(float)), 1, 64));
+}
+
 } // namespace
+
+double textureMemoryBytes(int width, int height, int channels)
+{
+    const double texels = double(width) * double(height);
+    const double gpuBytesPerTexel = channels == 1 ? 4.0 : 8.0; // R32F or RGBA16F (TextureUpload.h)
+    return texels * double(channels) * sizeof(float) + texels * gpuBytesPerTexel * 4.0 / 3.0;
+}
 
 bool isAllowedTextureFormat(const char* oiioFormatName)
 {
@@ -60,9 +75,40 @@ bool isAllowedTextureFile(const QString& path)
     return allowed.contains(QFileInfo(path).suffix().toLower());
 }
 
+std::optional<QByteArray> readTextureFile(const QString& path, const TextureLimits& limits, QString& error)
+{
+    if (!isAllowedTextureFile(path)) {
+        error = QStringLiteral("%1: .%2 is not a texture format Strata reads (PNG, JPEG, TIFF, EXR, TGA)")
+                    .arg(path, QFileInfo(path).suffix());
+        return std::nullopt;
+    }
+    if (!QFileInfo::exists(path)) {
+        error = QStringLiteral("%1: file not found").arg(path);
+        return std::nullopt;
+    }
+    // Every texture is read into memory first, from a regular file only and no larger than a decoded
+    // texture may be: a FIFO or /dev/zero behind the name is refused here, never handed to OIIO's
+    // format probe (where it hung). Bundled textures (":/textures/...") come the same way.
+    QString readError;
+    auto bytes = readRegularFile(path, qint64(limits.maxDecodedBytes), readError);
+    if (!bytes) error = QStringLiteral("%1: %2").arg(path, readError);
+    return bytes;
+}
+
 std::shared_ptr<const TextureImage> loadTexture(const QString& path, const QString& colourSpace,
                                                 const ColourConfig& colour, QString& error,
-                                                const TextureLimits& limits)
+                                                const TextureLimits& limits,
+                                                const TextureDecodeOptions& options)
+{
+    const auto fileBytes = readTextureFile(path, limits, error);
+    if (!fileBytes) return nullptr;
+    return decodeTexture(path, *fileBytes, colourSpace, colour, error, limits, options);
+}
+
+std::shared_ptr<const TextureImage> decodeTexture(const QString& path, const QByteArray& fileBytes,
+                                                  const QString& colourSpace, const ColourConfig& colour,
+                                                  QString& error, const TextureLimits& limits,
+                                                  const TextureDecodeOptions& options)
 {
     try {
         if (!isAllowedTextureFile(path)) {
@@ -70,23 +116,10 @@ std::shared_ptr<const TextureImage> loadTexture(const QString& path, const QStri
                         .arg(path, QFileInfo(path).suffix());
             return nullptr;
         }
-        if (!QFileInfo::exists(path)) {
-            error = QStringLiteral("%1: file not found").arg(path);
-            return nullptr;
-        }
-        // Every texture is read into memory first, from a regular file only and no larger than a decoded
-        // texture may be: a FIFO or /dev/zero behind the name is refused here, never handed to OIIO's
-        // format probe (where it hung). Bundled textures (":/textures/...") come the same way.
-        QString readError;
-        const auto fileBytes = readRegularFile(path, qint64(limits.maxDecodedBytes), readError);
-        if (!fileBytes) {
-            error = QStringLiteral("%1: %2").arg(path, readError);
-            return nullptr;
-        }
         // The reader the extension names, and no other: a file is never handed to every plugin in turn.
         OIIO::ImageSpec config;
         config.attribute("oiio:try_all_readers", 0);
-        OIIO::Filesystem::IOMemReader memory(fileBytes->constData(), size_t(fileBytes->size()));
+        OIIO::Filesystem::IOMemReader memory(fileBytes.constData(), size_t(fileBytes.size()));
         void* proxy = &memory;
         config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
         auto in = OIIO::ImageInput::open(path.toStdString(), &config, &memory);
@@ -101,7 +134,7 @@ std::shared_ptr<const TextureImage> loadTexture(const QString& path, const QStri
                         .arg(path, QString::fromLatin1(in->format_name()));
             return nullptr;
         }
-        const OIIO::ImageSpec& spec = in->spec();
+        const OIIO::ImageSpec spec = in->spec();
         const double bytes =
             double(spec.width) * double(spec.height) * double(spec.nchannels) * sizeof(float);
         if (spec.width < 1 || spec.height < 1 || spec.width > limits.maxSide ||
@@ -119,26 +152,75 @@ std::shared_ptr<const TextureImage> loadTexture(const QString& path, const QStri
                     .arg(limits.maxDecodedBytes / (1024.0 * 1024.0), 0, 'f', 0);
             return nullptr;
         }
-        auto image = std::make_shared<TextureImage>();
-        image->width = spec.width;
-        image->height = spec.height;
-        image->channels = std::min(spec.nchannels, 4);
-        image->sourceBits = int(spec.format.size() * 8);
-        image->pixels.resize(size_t(image->width) * size_t(image->height) * size_t(image->channels));
-        const bool ok = in->read_image(0, 0, 0, image->channels, OIIO::TypeDesc::FLOAT, image->pixels.data());
-        // Truncated JPEG and TIFF files can return true with the problem only in the error state.
-        const std::string late = in->geterror();
-        in->close();
-        if (!ok || !late.empty()) {
-            error = QStringLiteral("%1: the image data is broken or truncated: %2")
-                        .arg(path, late.empty() ? QStringLiteral("read failed") : qs(late));
+        if (spec.depth > 1) {
+            error = QStringLiteral("%1: the file is a volume %2 images deep; textures are 2D images")
+                        .arg(path)
+                        .arg(spec.depth);
             return nullptr;
         }
+        const int width = spec.width, height = spec.height, channels = std::min(spec.nchannels, 4);
+        // The colour space before any pixel: a name the config lacks must not cost a decode.
+        OCIO::ConstCPUProcessorRcPtr toLinear;
         QString colourError;
-        if (!toSceneLinear(*image, colourSpace, colour, colourError)) {
+        if (!sceneLinearProcessor(colourSpace, channels, colour, toLinear, colourError)) {
             error = QStringLiteral("%1: %2").arg(path, colourError);
             return nullptr;
         }
+        int factor = 1;
+        if (options.reduction) {
+            QString refusal;
+            factor = options.reduction(width, height, channels, refusal);
+            if (factor < 1) {
+                error = QStringLiteral("%1: %2").arg(path, refusal);
+                return nullptr;
+            }
+        }
+        auto image = std::make_shared<TextureImage>();
+        image->sourceWidth = width;
+        image->sourceHeight = height;
+        image->width = BoxReduction::reducedSide(width, factor);
+        image->height = BoxReduction::reducedSide(height, factor);
+        image->channels = channels;
+        image->sourceBits = int(spec.format.size() * 8);
+        image->pixels.resize(size_t(image->width) * size_t(image->height) * size_t(channels));
+
+        // A band of rows at a time: one row of tiles for tiled files, a few MiB of scanlines otherwise.
+        // Full-size images are read straight into place; reduced ones through a band-sized scratch.
+        const size_t rowFloats = size_t(width) * size_t(channels);
+        const bool tiled = spec.tile_width > 0;
+        const int band = tiled ? std::max(1, spec.tile_height) : scanlineBand(rowFloats);
+        std::vector<float> scratch(factor > 1 ? size_t(band) * rowFloats : 0);
+        BoxReduction reduce(width, height, channels, factor, image->pixels.data());
+        const size_t outRowFloats = size_t(image->width) * size_t(channels);
+        int converted = 0; // output rows already in scene-linear
+        for (int y0 = 0; y0 < height; y0 += band) {
+            if (cancelled(options.cancel)) {
+                error = QStringLiteral("%1: %2").arg(path, QLatin1String(kTextureCancelled));
+                return nullptr;
+            }
+            const int y1 = std::min(height, y0 + band);
+            float* rows = factor > 1 ? scratch.data() : image->pixels.data() + size_t(y0) * rowFloats;
+            const bool ok = tiled
+                                ? in->read_tiles(0, 0, spec.x, spec.x + width, spec.y + y0, spec.y + y1,
+                                                 spec.z, spec.z + 1, 0, channels, OIIO::TypeDesc::FLOAT, rows)
+                                : in->read_scanlines(0, 0, spec.y + y0, spec.y + y1, spec.z, 0, channels,
+                                                     OIIO::TypeDesc::FLOAT, rows);
+            // Truncated JPEG and TIFF files can return true with the problem only in the error state.
+            const std::string late = in->geterror();
+            if (!ok || !late.empty()) {
+                error = QStringLiteral("%1: the image data is broken or truncated: %2")
+                            .arg(path, late.empty() ? QStringLiteral("read failed") : qs(late));
+                return nullptr;
+            }
+            const int done = factor > 1 ? reduce.addRows(rows, y1 - y0) : y1;
+            if (toLinear && done > converted) {
+                OCIO::PackedImageDesc desc(image->pixels.data() + size_t(converted) * outRowFloats,
+                                           image->width, done - converted, channels);
+                toLinear->apply(desc);
+            }
+            converted = done;
+        }
+        in->close();
         return image;
     } catch (const std::exception& e) {
         error = QStringLiteral("%1: %2").arg(path, qs(e.what()));
@@ -150,6 +232,7 @@ std::shared_ptr<const TextureImage> checkerPlaceholder(int channels)
 {
     auto image = std::make_shared<TextureImage>();
     image->width = image->height = 64;
+    image->sourceWidth = image->sourceHeight = 64;
     image->channels = channels;
     image->placeholder = true;
     image->pixels.resize(size_t(64 * 64 * channels));
@@ -160,53 +243,6 @@ std::shared_ptr<const TextureImage> checkerPlaceholder(int channels)
             for (int c = 0; c < channels; ++c) p[c] = on ? (c == 1 ? 0.0f : 1.0f) : (c == 3 ? 1.0f : 0.0f);
             if (channels >= 4) p[3] = 1.0f;
         }
-    return image;
-}
-
-TextureCache::TextureCache(std::shared_ptr<const ColourConfig> colour)
-    : colour_(std::move(colour))
-{
-}
-
-size_t TextureCache::size() const
-{
-    std::lock_guard lock(mutex_);
-    return entries_.size();
-}
-
-std::shared_ptr<const TextureImage> TextureCache::peek(const QString& path, const QString& colourSpace) const
-{
-    std::error_code ec;
-    const auto time = std::filesystem::last_write_time(path.toStdString(), ec);
-    std::lock_guard lock(mutex_);
-    const auto it = entries_.find(std::make_pair(path, colourSpace));
-    if (it == entries_.end()) return nullptr;
-    // Qt resources (":/textures/...") have no file time and never change: what is cached is current.
-    if (path.startsWith(QLatin1Char(':'))) return it->second.image;
-    return !ec && it->second.time == time ? it->second.image : nullptr;
-}
-
-std::shared_ptr<const TextureImage> TextureCache::get(const QString& path, const QString& colourSpace,
-                                                      int channels, QString& warning)
-{
-    std::error_code ec;
-    const auto time = std::filesystem::last_write_time(path.toStdString(), ec);
-    const auto key = std::make_pair(path, colourSpace);
-    {
-        std::lock_guard lock(mutex_);
-        const auto it = entries_.find(key);
-        // Qt resources have no file time and never change; files are current while their time is.
-        const bool resource = path.startsWith(QLatin1Char(':'));
-        if (it != entries_.end() && (resource || (!ec && it->second.time == time))) return it->second.image;
-    }
-    QString error;
-    std::shared_ptr<const TextureImage> image = loadTexture(path, colourSpace, *colour_, error);
-    if (!image) {
-        warning = error;
-        return checkerPlaceholder(channels);
-    }
-    std::lock_guard lock(mutex_);
-    entries_[key] = {time, image};
     return image;
 }
 

@@ -4,15 +4,19 @@
 // JPEG and TIFF files do that), every exception caught here. Pixels are kept as float (16-bit and float
 // heights keep their precision) and converted from their colour space to scene-linear with OCIO.
 // A file that cannot be used becomes a visible checker placeholder with a message naming it.
+//
+// The pixels are decoded a band of rows at a time (OIIO's read_scanlines / read_tiles), so that an image
+// can be reduced while it is read (TextureReduction.h) and a decode can be cancelled between bands.
 
 #include "ColourConfig.h"
+#include "ParallelFor.h"
 
+#include <QByteArray>
 #include <QString>
 
-#include <filesystem>
-#include <map>
+#include <functional>
 #include <memory>
-#include <mutex>
+#include <optional>
 #include <vector>
 
 namespace strata::render {
@@ -23,47 +27,53 @@ struct TextureImage {
     int channels = 0;          // 1 (height, roughness, AO), 3 or 4
     std::vector<float> pixels; // rows top-down, channels interleaved, scene-linear or raw data
     int sourceBits = 0;        // bits per channel in the file (8, 16, 32), for messages and tests
+    int sourceWidth = 0;       // the file's size; larger than width x height when it was reduced
+    int sourceHeight = 0;
     bool placeholder = false;
 };
 
+// What one file may claim, checked on its header before anything is decoded (a file over them is refused).
 struct TextureLimits {
     int maxSide = 16384;
-    double maxDecodedBytes = 1024.0 * 1024 * 1024; // as floats in memory
+    double maxDecodedBytes = 1024.0 * 1024 * 1024; // all its channels at full size, as floats
 };
+
+// The memory an image costs once loaded: its floats here plus its GPU copy in the format uploadTexture
+// picks (R32F for one channel, RGBA16F otherwise) with a full mipmap chain (4/3 of level 0).
+double textureMemoryBytes(int width, int height, int channels);
 
 // The formats read: png, jpg/jpeg, tif/tiff, exr, tga (by the file name, before it is opened).
 bool isAllowedTextureFile(const QString& path);
 // The same by the format OpenImageIO detected in the data ("png", "jpeg", "tiff", "openexr", "targa").
 bool isAllowedTextureFormat(const char* oiioFormatName);
 
+struct TextureDecodeOptions {
+    // Called once the header passed the limits, before any pixel is decoded, with the file's size and the
+    // channels that will be kept: the whole factor to divide each side by (1: full size), or 0 to decode
+    // nothing, with `refusal` saying why. Absent: full size.
+    std::function<int(int width, int height, int channels, QString& refusal)> reduction;
+    const CancelFlag* cancel = nullptr; // checked between bands of rows
+};
+
+// The text `error` ends with when a decode was cancelled.
+inline constexpr const char* kTextureCancelled = "loading cancelled";
+
+// The bytes of a texture file: a name with an allowed extension, a regular file (no FIFO or device), no
+// larger than `limits` lets a decoded image be. nullopt with `error` naming the file otherwise.
+std::optional<QByteArray> readTextureFile(const QString& path, const TextureLimits& limits, QString& error);
+
 // nullptr with `error` set (naming the file and the reason) when the file cannot be used.
 std::shared_ptr<const TextureImage> loadTexture(const QString& path, const QString& colourSpace,
                                                 const ColourConfig& colour, QString& error,
-                                                const TextureLimits& limits = {});
+                                                const TextureLimits& limits = {},
+                                                const TextureDecodeOptions& options = {});
+// The same from the file's bytes, read already (`path` names it in messages and picks nothing else).
+std::shared_ptr<const TextureImage> decodeTexture(const QString& path, const QByteArray& fileBytes,
+                                                  const QString& colourSpace, const ColourConfig& colour,
+                                                  QString& error, const TextureLimits& limits = {},
+                                                  const TextureDecodeOptions& options = {});
 
 // A magenta/black checker, impossible to mistake for a real texture.
 std::shared_ptr<const TextureImage> checkerPlaceholder(int channels);
-
-// Textures by path, colour space and file time: a file changed on disk is read again. Thread-safe.
-class TextureCache {
-public:
-    explicit TextureCache(std::shared_ptr<const ColourConfig> colour);
-    // Never fails: a missing or broken file gives the placeholder and `warning`.
-    std::shared_ptr<const TextureImage> get(const QString& path, const QString& colourSpace, int channels,
-                                            QString& warning);
-    // What the cache already holds for the file (current as of its modification time), without reading
-    // it: nullptr when it is not loaded, or failed to load. For the GUI thread, which must not decode.
-    std::shared_ptr<const TextureImage> peek(const QString& path, const QString& colourSpace) const;
-    size_t size() const;
-
-private:
-    struct Entry {
-        std::filesystem::file_time_type time;
-        std::shared_ptr<const TextureImage> image;
-    };
-    std::shared_ptr<const ColourConfig> colour_;
-    mutable std::mutex mutex_;
-    std::map<std::pair<QString, QString>, Entry> entries_;
-};
 
 } // namespace strata::render

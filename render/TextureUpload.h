@@ -18,8 +18,13 @@ struct GpuTexture {
     int levels = 0;
 };
 
-// With a context current. Anisotropic filtering is turned off on llvmpipe, where 8x costs ~9x per
-// sample (DESIGN.md), and set to 8x elsewhere when the driver offers it.
+// GL_MAX_TEXTURE_SIZE of the current context.
+int maxTextureSide();
+
+// With a context current. An image over the driver's GL_MAX_TEXTURE_SIZE is reduced by a whole factor
+// first (box filter, TextureReduction.h); the texture's width and height say what was uploaded.
+// Anisotropic filtering is turned off on llvmpipe, where 8x costs ~9x per sample (DESIGN.md), and set to
+// 8x elsewhere when the driver offers it.
 GpuTexture uploadTexture(const TextureImage& image);
 void releaseTexture(GpuTexture& texture);
 // A 1 x 1 texture of one value: the stand-in for a map a texture set does not have.

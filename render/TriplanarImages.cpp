@@ -24,7 +24,8 @@ ProjectionImages loadSetImages(const Project& project, const QString& setName, T
         if (slot.path->isEmpty()) return std::shared_ptr<const TextureImage>();
         QString warning;
         auto image = cache.get(*slot.path, slot.colourSpace, slot.channels, warning);
-        if (!warning.isEmpty()) warnings << warning;
+        // One warning per name: a path in several slots or sets is one image, said once.
+        if (!warning.isEmpty() && !warnings.contains(warning)) warnings << warning;
         return image;
     };
     images.albedo = get(maps[0]);

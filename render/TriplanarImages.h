@@ -3,7 +3,7 @@
 
 #include "Project.h"
 #include "TerrainTextures.h"
-#include "TextureImage.h"
+#include "TextureCache.h"
 
 #include <QStringList>
 

@@ -63,6 +63,11 @@ target_link_libraries(strata_texture_tests PRIVATE strata_image PkgConfig::OIIO 
 target_compile_definitions(strata_texture_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(strata_texture_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")
 
+# The studio's texture loader thread without a window (no display needed): cancelled when the studio exits.
+add_executable(strata_ui_tests ui/TextureLoaderTest.cpp)
+target_link_libraries(strata_ui_tests PRIVATE strata_ui PkgConfig::OIIO GTest::gtest GTest::gtest_main)
+gtest_discover_tests(strata_ui_tests DISCOVERY_TIMEOUT 60)
+
 # The OCIO display pass against OCIO's CPU processor, headless.
 add_executable(strata_colour_tests render/ColourPipelineTest.cpp)
 target_link_libraries(strata_colour_tests PRIVATE strata_render Qt6::Core GTest::gtest GTest::gtest_main)

@@ -113,7 +113,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
         reloadProjectImages();
         textureStatus_ = warnings.isEmpty()
                              ? tr("%n texture image(s) loaded", nullptr, loaded)
-                             : tr("%n texture image(s) loaded; shown as a checker: %1", nullptr, loaded)
+                             : tr("%n texture image(s) loaded; %1", nullptr, loaded)
                                    .arg(warnings.join(QStringLiteral("; ")));
         if (!warnings.isEmpty()) notify(textureStatus_);
         texturesDock_->texturesLoaded();

@@ -19,6 +19,7 @@ TextureLoader::~TextureLoader()
         std::lock_guard lock(mutex_);
         quit_ = true;
     }
+    cancel_ = true;
     wake_.notify_all();
     worker_.join();
 }
@@ -43,20 +44,28 @@ void TextureLoader::run()
             sets = std::move(*pending_);
             pending_.reset();
         }
+        std::vector<std::pair<QString, QString>> used;
+        for (const TextureSet& set : sets)
+            for (const auto& [path, space, channels] : render::textureSlots(set))
+                if (!path->isEmpty()) used.emplace_back(*path, space);
+        cache_->retainOnly(used);
         int loaded = 0;
         QStringList warnings;
         for (const TextureSet& set : sets) {
             for (const auto& [path, space, channels] : render::textureSlots(set)) {
+                if (cancel_) return;
                 if (path->isEmpty()) continue;
                 QString warning;
-                const auto image = cache_->get(*path, space, channels, warning);
+                const auto image = cache_->get(*path, space, channels, warning, &cancel_);
+                if (cancel_) return;
                 if (image->placeholder)
-                    warnings << QStringLiteral("texture set \"%1\": %2").arg(set.name, warning);
+                    warnings << QStringLiteral("texture set \"%1\": %2, shown as a checker")
+                                    .arg(set.name, warning);
                 else
                     ++loaded;
+                if (!image->placeholder && !warning.isEmpty())
+                    warnings << QStringLiteral("texture set \"%1\": %2").arg(set.name, warning);
             }
-            std::lock_guard lock(mutex_);
-            if (quit_) return;
         }
         QMetaObject::invokeMethod(
             this, [this, loaded, warnings] { Q_EMIT finished(loaded, warnings); }, Qt::QueuedConnection);

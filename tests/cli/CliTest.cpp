@@ -424,6 +424,110 @@ TEST(CliHostile, EveryOptionIsCheckedBeforeAnyWork)
     EXPECT_FALSE(QFileInfo::exists(dir.filePath("x.png")));
 }
 
+// Runs strata as strata() does, but waits for it with wait4(), whose rusage is this one child's alone
+// (getrusage(RUSAGE_CHILDREN) would be the largest of every child this test binary ever waited for).
+struct MeasuredRun {
+    int exitCode = -1;
+    QString err;
+    long peakRssKb = 0;
+};
+
+MeasuredRun strataMeasured(const QStringList& args, const QString& errFile)
+{
+    std::vector<std::string> argStore{STRATA_BINARY};
+    for (const QString& a : args) argStore.push_back(a.toStdString());
+    std::vector<char*> argv;
+    for (std::string& a : argStore) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    std::vector<std::string> envStore;
+    for (char** e = environ; *e; ++e) {
+        const std::string kv = *e;
+        if (kv.rfind("DISPLAY=", 0) != 0 && kv.rfind("WAYLAND_DISPLAY=", 0) != 0 &&
+            kv.rfind("QT_QPA_PLATFORM=", 0) != 0)
+            envStore.push_back(kv);
+    }
+    std::vector<char*> envp;
+    for (std::string& e : envStore) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&files, 2, QFile::encodeName(errFile).constData(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    MeasuredRun r;
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, STRATA_BINARY, &files, nullptr, argv.data(), envp.data());
+    posix_spawn_file_actions_destroy(&files);
+    if (spawned != 0) return r;
+    int status = 0;
+    struct rusage usage {};
+    if (::wait4(pid, &status, 0, &usage) != pid) return r;
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1000;
+    r.peakRssKb = usage.ru_maxrss;
+    QFile f(errFile);
+    if (f.open(QIODevice::ReadOnly)) r.err = QString::fromUtf8(f.readAll());
+    return r;
+}
+
+// Issue 19: twelve hard links to one 16384 x 16384 grey PNG took `strata render` to 19 GB and 205 s
+// (each name decoded to 1 GiB of floats and uploaded again). Here twelve names for one 16384 x 1024 grey
+// PNG (64 MiB as floats; the old code needed about 12 x 150 MiB): decoded once, kept at 8192 x 512 (the
+// side limit), with a warning naming each name.
+TEST(CliHostile, TwelveNamesForOneHugeTextureAreDecodedOnceInBoundedMemory)
+{
+    QTemporaryDir dir;
+    const QString grey = dir.filePath("grey.png");
+    {
+        auto out = OIIO::ImageOutput::create(grey.toStdString());
+        ASSERT_TRUE(out);
+        OIIO::ImageSpec spec(16384, 1024, 1, OIIO::TypeDesc::UINT8);
+        spec.attribute("png:compressionLevel", 1);
+        ASSERT_TRUE(out->open(grey.toStdString(), spec));
+        const std::vector<unsigned char> row(16384, 128);
+        for (int y = 0; y < 1024; ++y)
+            ASSERT_TRUE(out->write_scanline(y, 0, OIIO::TypeDesc::UINT8, row.data()));
+        ASSERT_TRUE(out->close());
+    }
+    QStringList sets;
+    for (int s = 0; s < 4; ++s) {
+        QStringList slots;
+        for (const char* slot : {"albedo", "normal", "height"}) {
+            const QString link = dir.filePath(QStringLiteral("t%1%2.png").arg(s).arg(QLatin1String(slot)));
+            ASSERT_EQ(::link(QFile::encodeName(grey).constData(), QFile::encodeName(link).constData()), 0);
+            slots << QStringLiteral("\"%1\": \"%2\"").arg(QLatin1String(slot), link);
+        }
+        sets << QStringLiteral("{\"name\": \"s%1\", %2}").arg(s).arg(slots.join(", "));
+    }
+    const QString project = dir.filePath("bomb.strata.json");
+    const QString bare = dir.filePath("bare.strata.json");
+    for (const auto& [path, textures] : {std::pair{project, true}, std::pair{bare, false}}) {
+        QFile f(path);
+        ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(QStringLiteral(R"({"format": "strata-project", "version": 1,
+            "density": {"preset": "sphere"}, "grid": {"voxelsPerBlock": 8},
+            "textureSets": [%1],
+            "triplanar": {"x": "s0", "yTop": "s1", "yBottom": "s2", "z": "s3"},
+            "materials": {"panes": [{"shape": "plane", "textureSet": "s0"}]}})")
+                    .arg(textures ? sets.join(", ") : QString())
+                    .toUtf8());
+    }
+    // The same render without textures: what Qt, OCIO, OIIO and the driver cost on this machine (about
+    // 230 MB with llvmpipe here).
+    const MeasuredRun base = strataMeasured({"render", bare, "-o", dir.filePath("y.png"), "--size", "64x64"},
+                                            dir.filePath("base.txt"));
+    ASSERT_EQ(base.exitCode, 0) << base.err.toStdString();
+    const MeasuredRun r = strataMeasured({"render", project, "-o", dir.filePath("x.png"), "--size", "64x64"},
+                                         dir.filePath("err.txt"));
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    // The one image adds 16 MiB of floats and 21 MiB of GPU copy (in this process's memory on llvmpipe);
+    // the old code added 1.9 GB (12 decodes of 64 MiB, 12 uploads of 85 MiB).
+    const long addedMb = (r.peakRssKb - base.peakRssKb) / 1024;
+    EXPECT_LT(addedMb, 150) << "peak RSS " << r.peakRssKb / 1024 << " MB, " << base.peakRssKb / 1024
+                            << " MB without textures";
+    EXPECT_EQ(r.err.count("16384 x 1024 pixels, reduced to 8192 x 512"), 12) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(dir.filePath("t3height.png"))) << r.err.toStdString();
+}
+
 TEST(CliHostile, ParametersWhoseFunctionIsUndefinedAreRefused)
 {
     QTemporaryDir dir;
