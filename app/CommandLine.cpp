@@ -14,7 +14,7 @@
 #include "ParamReference.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
-#include "TextureImage.h"
+#include "TextureCache.h"
 #include "TriplanarImages.h"
 #include "RenderedImage.h"
 
@@ -398,7 +398,7 @@ int renderCommand(const Options& o)
 // The numbers docs/project-format.md's Limits table states, as this build and this machine have them.
 QString limitsText()
 {
-    const render::TextureLimits textures;
+    const render::TextureBudget textures;
     return QStringLiteral(
                "Limits (docs/project-format.md, \"Limits\"):\n"
                "  project file, and the project an image carries   %1 (saving a larger one is refused)\n"
@@ -409,14 +409,19 @@ QString limitsText()
                "    counts the samples, the mesher's scratch (%5 per block plus its edge caches), %6 per\n"
                "    vertex and %7 per triangle of the mesh (with its occlusion and one copy for the GPU\n"
                "    or the file being written)\n"
-               "  one texture image                                %8 pixels a side, %9 decoded\n"
+               "  one texture file                                 %8 pixels a side, %9 decoded (refused above)\n"
+               "  a texture as kept and drawn                      %11 pixels a side (larger files are reduced)\n"
+               "  all textures together                            %12 (in memory and on the GPU; images over it\n"
+               "                                                   are reduced, or drawn as a checker, with a warning)\n"
                "  an exported image                                %10 pixels a side\n")
         .arg(formatBytes(double(kMaxProjectFileBytes)), formatBytes(kGridMemoryBudgetBytes),
              formatBytes(buildBudgetBytes()), formatBytes(physicalMemoryBytes()), formatBytes(kBlockBookkeepingBytes),
              formatBytes(kBuildBytesPerVertex), formatBytes(kBuildBytesPerTriangle))
+        .arg(textures.file.maxSide)
+        .arg(formatBytes(textures.file.maxDecodedBytes))
+        .arg(render::kMaxImageSide)
         .arg(textures.maxSide)
-        .arg(formatBytes(textures.maxDecodedBytes))
-        .arg(render::kMaxImageSide);
+        .arg(formatBytes(textures.maxTotalBytes));
 }
 
 } // namespace

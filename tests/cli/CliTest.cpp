@@ -605,7 +605,7 @@ TEST(CliBudget, TheBudgetIsAnOptionAndTheLimitsAreListed)
 
     const CommandResult limits = strata({"help", "limits"});
     EXPECT_EQ(limits.exitCode, 0);
-    for (const char* line : {"64 MiB", "memory budget of a terrain build", "one texture image", "an exported image"})
+    for (const char* line : {"64 MiB", "memory budget of a terrain build", "one texture file", "all textures together", "an exported image"})
         EXPECT_TRUE(limits.out.contains(QLatin1String(line))) << line << "\n" << limits.out.toStdString();
 }
 
