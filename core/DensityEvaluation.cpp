@@ -23,6 +23,25 @@ void evaluateDensity(const DensityKernel& density, const GridGeometry& geometry,
         cancel);
 }
 
+void capGridBounds(ScalarField& field)
+{
+    const glm::ivec3 n = field.geometry.points;
+    if (n.x < 1 || n.y < 1 || n.z < 1 || field.values.size() != field.geometry.pointCount()) return;
+    auto cap = [&](int i, int j, int k) {
+        float& v = field.values[field.index(i, j, k)];
+        v = cappedSample(v);
+    };
+    for (int k = 0; k < n.z; ++k)
+        for (int j = 0; j < n.y; ++j) {
+            if (k == 0 || k == n.z - 1 || j == 0 || j == n.y - 1) {
+                for (int i = 0; i < n.x; ++i) cap(i, j, k); // a whole row on a z or y face
+            } else {
+                cap(0, j, k); // the x faces
+                cap(n.x - 1, j, k);
+            }
+        }
+}
+
 bool insideGrid(const GridGeometry& g, glm::vec3 p)
 {
     const glm::vec3 u = (p - g.origin) * (1.0f / g.spacing);

@@ -76,6 +76,7 @@ struct alignas(64) BlockWork {
     uint32_t owned = 0;
     size_t firstIndex = 0;
     bool nonFinite = false; // a vertex met a sample that is NaN or infinite
+    bool coincident = false;     // a triangle has two vertices at the same place (dropCoincidentTriangles)
     double chargedBytes = 0;     // what this block has added to the build's tally (MeshBudget)
     size_t chargedTriangles = 0;
 };
@@ -227,6 +228,7 @@ void scanRows(const FieldView& f, const glm::ivec3& c0, const glm::ivec3& n, std
 void resetBlock(BlockWork& b)
 {
     b.nonFinite = false;
+    b.coincident = false;
     b.positions.clear();
     b.normals.clear();
     b.indices.clear();
@@ -345,6 +347,14 @@ void meshBlock(const FieldView& f, BlockWork& b, MeshBudget& budget)
     }
     budget.blocksDone++;
     std::sort(b.shared.begin(), b.shared.end());
+    // Two vertices of a triangle at the same place: a vertex interpolated onto a grid point (t = 0 or 1:
+    // a sample of exactly 0, or one so much smaller than its neighbour's that t rounds to 1) is made once
+    // per crossed edge that meets the point. Found here, where the block's positions are in cache.
+    for (size_t t = 0; t + 2 < b.indices.size() && !b.coincident; t += 3) {
+        const glm::vec3 &p0 = b.positions[b.indices[t]], &p1 = b.positions[b.indices[t + 1]],
+                        &p2 = b.positions[b.indices[t + 2]];
+        b.coincident = p0 == p1 || p1 == p2 || p0 == p2;
+    }
 }
 
 // Numbers owned vertices block after block, points foreign ones at their owner's number, and writes the
@@ -403,26 +413,27 @@ size_t weld(const FieldView& f, std::vector<BlockWork>& blocks, glm::ivec3 nb, i
     return activeBlocks;
 }
 
-// Removes the triangles with a vertex that is not finite (made from an infinite or NaN sample) and those
-// vertices, renumbering the rest; returns how many triangles went. Rare (validation rules out the
-// parameters that make such samples), so it runs only when a block saw one.
-size_t dropNonFiniteTriangles(Mesh& m)
+// Replaces each vertex v by into[v]: itself, a vertex at the same place with a lower number, or UINT32_MAX
+// (removed). Removes the vertices no longer used and the triangles that lost a vertex or now repeat one,
+// renumbering the rest in order; returns how many triangles went.
+size_t mergeVertices(Mesh& m, const std::vector<uint32_t>& into)
 {
-    auto finite = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
-    std::vector<uint32_t> renumber(m.positions.size(), UINT32_MAX);
+    std::vector<uint32_t> number(m.positions.size(), UINT32_MAX);
     uint32_t kept = 0;
     for (size_t v = 0; v < m.positions.size(); ++v)
-        if (finite(m.positions[v])) {
+        if (into[v] == v) {
             m.positions[kept] = m.positions[v];
             m.normals[kept] = m.normals[v];
-            renumber[v] = kept++;
+            number[v] = kept++;
         }
     m.positions.resize(kept);
     m.normals.resize(kept);
+    auto renumber = [&](uint32_t v) { return into[v] == UINT32_MAX ? UINT32_MAX : number[into[v]]; };
     size_t out = 0;
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
-        const uint32_t a = renumber[m.indices[t]], b = renumber[m.indices[t + 1]], c = renumber[m.indices[t + 2]];
-        if (a == UINT32_MAX || b == UINT32_MAX || c == UINT32_MAX) continue;
+        const uint32_t a = renumber(m.indices[t]), b = renumber(m.indices[t + 1]),
+                       c = renumber(m.indices[t + 2]);
+        if (a == UINT32_MAX || b == UINT32_MAX || c == UINT32_MAX || a == b || b == c || a == c) continue;
         m.indices[out++] = a;
         m.indices[out++] = b;
         m.indices[out++] = c;
@@ -430,6 +441,50 @@ size_t dropNonFiniteTriangles(Mesh& m)
     const size_t dropped = (m.indices.size() - out) / 3;
     m.indices.resize(out);
     return dropped;
+}
+
+// Removes the triangles with a vertex that is not finite (made from an infinite or NaN sample) and those
+// vertices, renumbering the rest; returns how many triangles went. Rare (validation rules out the
+// parameters that make such samples), so it runs only when a block saw one.
+size_t dropNonFiniteTriangles(Mesh& m)
+{
+    auto finite = [](const glm::vec3& v) {
+        return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    };
+    std::vector<uint32_t> into(m.positions.size());
+    for (size_t v = 0; v < m.positions.size(); ++v)
+        into[v] = finite(m.positions[v]) ? uint32_t(v) : UINT32_MAX;
+    return mergeVertices(m, into);
+}
+
+// Zero-area triangles: those with two vertices at the same place (BlockWork::coincident). Dropping them
+// alone would leave their neighbours with open edges, so the coincident vertices of each such triangle
+// become one (the lowest numbered; they sit on one grid point to float rounding, and their normals are
+// that point's gradient) and the triangles that then repeat a vertex go: the collapse of a zero-length edge,
+// which keeps the mesh closed where it was. Only vertices that share a triangle are merged, so no triangle is
+// left with two vertices at one place. Rare (six of the default project's 442,184 triangles), so it runs
+// only when a block saw one. The GPU mesher keeps them: it draws the mesh and never exports it, and a
+// zero-area triangle covers no pixel.
+size_t dropCoincidentTriangles(Mesh& m)
+{
+    std::vector<uint32_t> into(m.positions.size());
+    for (size_t v = 0; v < into.size(); ++v) into[v] = uint32_t(v);
+    auto root = [&](uint32_t v) {
+        while (into[v] != v) v = into[v] = into[into[v]];
+        return v;
+    };
+    auto unite = [&](uint32_t a, uint32_t b) {
+        a = root(a);
+        b = root(b);
+        if (a != b) into[std::max(a, b)] = std::min(a, b);
+    };
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
+        for (int e = 0; e < 3; ++e) {
+            const uint32_t a = m.indices[t + size_t(e)], b = m.indices[t + size_t((e + 1) % 3)];
+            if (m.positions[a] == m.positions[b]) unite(a, b);
+        }
+    for (size_t v = 0; v < into.size(); ++v) into[v] = root(uint32_t(v));
+    return mergeVertices(m, into);
 }
 
 } // namespace
@@ -500,6 +555,8 @@ MeshStats MarchingCubesMesher::meshInto(const ScalarField& field, const MeshOpti
     stats.activeBlocks = weld(f, blocks, nb, bc, options.threads, out);
     if (std::any_of(blocks.begin(), blocks.end(), [](const BlockWork& b) { return b.nonFinite; }))
         stats.droppedTriangles = dropNonFiniteTriangles(out);
+    if (std::any_of(blocks.begin(), blocks.end(), [](const BlockWork& b) { return b.coincident; }))
+        stats.zeroAreaTriangles = dropCoincidentTriangles(out);
     return stats;
 }
 

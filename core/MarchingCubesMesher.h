@@ -36,6 +36,9 @@ struct MeshStats {
     // Triangles left out because a vertex came from a NaN or infinite sample: the mesh never holds a
     // non-finite vertex (an OBJ with NaN in it breaks every tool that reads it).
     size_t droppedTriangles = 0;
+    // Triangles left out because two of their vertices were at the same place (zero area; their vertices
+    // merged, so the mesh stays closed where it was).
+    size_t zeroAreaTriangles = 0;
     // Meshing stopped at options.budgetBytes: how far it got.
     bool overBudget = false;
     size_t trianglesAtStop = 0;

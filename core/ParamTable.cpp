@@ -131,6 +131,8 @@ std::span<const ProjectParam> projectParams()
                     "linear", kAll, "vertex on a crossed edge: linear interpolation of the density, or the midpoint"),
         STRATA_ENUM(P, "mesh.normals", mesh.normals, MeshNormals, kNormalsNames, "gradient", kAll,
                     "shading normals: the density gradient, or each triangle's face normal"),
+        STRATA_BOOL(P, "mesh.capBounds", mesh.capBounds, false, kAll,
+                    "close the mesh where solid rock meets the grid's bounds (watertight, for printing or physics)"),
 
         // --- ambient occlusion (Geiss: rays through the density)
         STRATA_INT(P, "ao.rays", ao.rays, 32, 1, AoRayPlan::kMaxRays, 4, 64, kAll, "rays per vertex"),
@@ -353,8 +355,9 @@ QString readableName(std::string_view key)
     QString last = whole.mid(whole.lastIndexOf(QLatin1Char('.')) + 1);
     // Keys whose words alone read poorly.
     static const std::pair<const char*, const char*> spelled[] = {
-        {"fovY", "Field of view"}, {"yTop", "Y (top)"},
-        {"yBottom", "Y (bottom)"}, {"wipe", "A/B wipe"}, {"wipePosition", "Wipe position"}};
+        {"fovY", "Field of view"},         {"yTop", "Y (top)"},
+        {"yBottom", "Y (bottom)"},         {"wipe", "A/B wipe"},
+        {"wipePosition", "Wipe position"}, {"capBounds", "Close at the bounds"}};
     for (const auto& [k, name] : spelled)
         if (last == QLatin1String(k)) return QString::fromUtf8(name);
     QStringList words;

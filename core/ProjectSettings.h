@@ -28,6 +28,8 @@ enum class MeshNormals : int { Gradient = 0, Face = 1 };
 struct MeshSettings {
     MeshInterpolation interpolation{};
     MeshNormals normals{};
+    // Close the mesh where solid rock meets the grid's bounds (core/DensityEvaluation.h, capGridBounds).
+    bool capBounds{};
     bool operator==(const MeshSettings&) const = default;
 };
 

@@ -31,6 +31,7 @@ bool TerrainBuilder::buildMesh(const Project& project, Mesh& out, TerrainBuildSt
 
     auto t0 = std::chrono::steady_clock::now();
     evaluateDensity(*density_, geometry, field_, threads, cancel);
+    if (project.mesh.capBounds) capGridBounds(field_); // the mesh and its occlusion read the capped field
     stats.densityMs = msSince(t0);
     if (cancelled(cancel)) return false;
 
@@ -43,6 +44,7 @@ bool TerrainBuilder::buildMesh(const Project& project, Mesh& out, TerrainBuildSt
     stats.meshMs = msSince(t0);
     stats.blocks = ms.blocks;
     stats.droppedTriangles = ms.droppedTriangles;
+    stats.zeroAreaTriangles = ms.zeroAreaTriangles;
     if (ms.overBudget) {
         stats.error = meshOverBudgetMessage(project, budget, ms.trianglesAtStop, ms.fractionAtStop);
         // The samples are the budget's too: a builder that keeps them would hold them until its next build.

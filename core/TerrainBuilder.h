@@ -23,6 +23,7 @@ struct TerrainBuildStats {
     size_t voxels = 0;
     size_t blocks = 0;
     size_t droppedTriangles = 0; // of non-finite samples (MeshStats)
+    size_t zeroAreaTriangles = 0; // with two vertices at one place, dropped (MeshStats)
     // Why the build was refused (core/BuildBudget.h: over the memory budget, naming the parameters that
     // drive its size); empty when it was not. A refused build leaves the output mesh empty.
     QString error;

@@ -233,6 +233,7 @@ bool GpuTerrainMesher::configure(const Project& project)
     cells_ = project.grid.voxelsPerBlock;
     ao_ = project.ao;
     midpoint_ = project.mesh.interpolation == MeshInterpolation::Midpoint;
+    capBounds_ = project.mesh.capBounds;
     const int blockCount = blocks_.x * blocks_.y * blocks_.z;
     const size_t perBlock = size_t(cells_ + 1) * (cells_ + 1) * (cells_ + 1) * 3 * sizeof(uint32_t);
     batch_ = int(std::clamp<size_t>(limits_.scratchBytes / perBlock, 1, size_t(blockCount)));
@@ -315,6 +316,7 @@ int GpuTerrainMesher::request(const Project& project)
     fieldCommon = hashValue(fieldCommon, uniforms);
     fieldCommon = hashValue(fieldCommon, project.density.seed);
     fieldCommon = hashValue(fieldCommon, project.grid);
+    fieldCommon = hashValue(fieldCommon, project.mesh.capBounds); // the samples on the grid's faces
     uint64_t meshCommon = hashValue(fieldCommon, project.ao);
     meshCommon = hashValue(meshCommon, project.mesh.interpolation);
     const int blockCount = project.grid.blocksX * project.grid.blocksY * project.grid.blocksZ;
@@ -512,7 +514,9 @@ void GpuTerrainMesher::dispatchBatch(const std::vector<int>& blocks, bool densit
     };
     if (densityPass) {
         for (int b : blocks) fieldKeys_[size_t(b)] = build_.fieldKeys[size_t(b)];
-        run(densityPass_, cells_ + 1);
+        use(densityPass_);
+        glUniform1i(densityPass_.uniform("u_capBounds"), capBounds_ ? 1 : 0);
+        glDispatchCompute(groups(cells_ + 1, k), 1, 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
         glUseProgram(0);
         return;

@@ -180,6 +180,7 @@ private:
     int cells_ = 0, batch_ = 1;
     AoSettings ao_;
     bool midpoint_ = false;
+    bool capBounds_ = false; // mesh.capBounds: the density pass caps the grid's faces
     std::vector<BlockState> state_;
     Build build_;
     GpuMeshStats stats_;

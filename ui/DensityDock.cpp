@@ -45,7 +45,8 @@ DensityDock::DensityDock(ProjectDocument* doc, QWidget* parent)
     gridLayout->addWidget(memory_);
     layout->addWidget(gridBox);
 
-    // How the surface is made from the grid (the seed's figure 11): vertices on edges and normals.
+    // How the surface is made from the grid (the seed's figure 11): vertices on edges and normals; and
+    // whether it is closed where the rock meets the grid's bounds.
     auto* meshBox = new QGroupBox(tr("Surface"), body);
     auto* meshLayout = new QVBoxLayout(meshBox);
     mesh_ = new ParamPanel(doc, meshBox);

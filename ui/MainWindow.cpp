@@ -77,7 +77,7 @@ bool isOpenableFile(const QString& path)
 bool meshInputsDiffer(const Project& a, const Project& b)
 {
     return !(a.density == b.density) || !(a.grid == b.grid) || a.mesh.interpolation != b.mesh.interpolation ||
-           !(a.ao == b.ao);
+           a.mesh.capBounds != b.mesh.capBounds || !(a.ao == b.ao);
 }
 
 bool setNamesDiffer(const Project& a, const Project& b)

@@ -17,6 +17,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -268,6 +271,73 @@ TEST(Cli, MeshWritesObjAndPlyWithOverrides)
     const CommandResult unwritable = strata({"mesh", kSphere, "-o", "/nonexistent/dir/out.obj"});
     EXPECT_EQ(unwritable.exitCode, 1);
     EXPECT_TRUE(unwritable.err.contains("/nonexistent/dir/out.obj"));
+}
+
+// An OBJ as written: vertex positions as printed, triangles as vertex numbers.
+struct ObjMesh {
+    std::vector<QByteArray> positions; // "x y z" as printed
+    std::vector<std::array<int, 3>> triangles;
+};
+
+ObjMesh readObj(const QString& path)
+{
+    ObjMesh m;
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return m;
+    for (const QByteArray& l : f.readAll().split('\n')) {
+        const QList<QByteArray> parts = l.split(' ');
+        if (l.startsWith("v ") && parts.size() >= 4)
+            m.positions.push_back(parts[1] + ' ' + parts[2] + ' ' + parts[3]);
+        else if (l.startsWith("f ") && parts.size() == 4)
+            m.triangles.push_back({parts[1].split('/')[0].toInt() - 1, parts[2].split('/')[0].toInt() - 1,
+                                   parts[3].split('/')[0].toInt() - 1});
+    }
+    return m;
+}
+
+// Triangles with two vertices at the same printed place: no area for any program that reads the file.
+size_t zeroAreaTriangles(const ObjMesh& m)
+{
+    size_t n = 0;
+    for (const auto& t : m.triangles) {
+        const QByteArray &a = m.positions[size_t(t[0])], &b = m.positions[size_t(t[1])],
+                         &c = m.positions[size_t(t[2])];
+        n += a == b || b == c || a == c ? 1 : 0;
+    }
+    return n;
+}
+
+// Edges in one triangle only.
+size_t openEdges(const ObjMesh& m)
+{
+    std::map<std::pair<int, int>, int> uses;
+    for (const auto& t : m.triangles)
+        for (int e = 0; e < 3; ++e) ++uses[std::minmax(t[size_t(e)], t[size_t((e + 1) % 3)])];
+    return size_t(std::count_if(uses.begin(), uses.end(), [](const auto& u) { return u.second == 1; }));
+}
+
+// The default project's OBJ has no zero-area triangle (it had 6, of vertices interpolated onto one grid
+// point), and keeps its openings at the grid's bounds (1,918 open edges) unless --set mesh.capBounds=true
+// closes them.
+TEST(Cli, TheDefaultProjectsMeshHasNoZeroAreaTriangleAndCapsCloseIt)
+{
+    QTemporaryDir dir;
+    const QString obj = dir.filePath("cascades.obj");
+    const CommandResult r = strata({"mesh", kCascades, "-o", obj, "--no-ao"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const ObjMesh open = readObj(obj);
+    ASSERT_GT(open.triangles.size(), 400000u);
+    EXPECT_EQ(zeroAreaTriangles(open), 0u);
+    EXPECT_GT(openEdges(open), 1000u) << "capping is off by default";
+
+    const QString capped = dir.filePath("capped.obj");
+    const CommandResult c =
+        strata({"mesh", kCascades, "-o", capped, "--no-ao", "--set", "mesh.capBounds=true"});
+    ASSERT_EQ(c.exitCode, 0) << c.err.toStdString();
+    const ObjMesh closed = readObj(capped);
+    EXPECT_GT(closed.triangles.size(), open.triangles.size());
+    EXPECT_EQ(openEdges(closed), 0u);
+    EXPECT_EQ(zeroAreaTriangles(closed), 0u);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // The mesher must produce closed, consistently wound 2-manifolds of the right topology, on the surface,
 // with normals from the gradient, whatever the block size and thread count.
 
+#include "DensityEvaluation.h"
 #include "MarchingCubesMesher.h"
 #include "MarchingCubesTables.h"
 #include "TestFields.h"
@@ -214,6 +215,78 @@ TEST(MarchingCubesMesher, ReusedMesherGivesTheSameMeshTwice)
     mesher.meshInto(torus(40), {2, 8}, m);
     mesher.meshInto(sphere(40), {2, 8}, m);
     EXPECT_EQ(test::canonicalTriangles(m), first);
+}
+
+// Samples of exactly 0 beside the surface: every crossed edge that meets such a point puts its vertex on
+// it (t = 0 or 1), so triangles between two of them have no area. The mesher merges those vertices and
+// drops those triangles, and the sphere stays closed.
+TEST(MarchingCubesMesher, VerticesOnOneGridPointMakeNoZeroAreaTriangles)
+{
+    ScalarField f = sphere(32);
+    const glm::ivec3 n = f.geometry.points;
+    size_t zeroed = 0;
+    for (int k = 1; k < n.z - 1; k += 3)
+        for (int j = 1; j < n.y - 1; j += 3)
+            for (int i = 1; i < n.x - 1; i += 3) {
+                if (f.at(i, j, k) >= 0.0f) continue;
+                int solid = 0;
+                for (const glm::ivec3 d : {glm::ivec3(1, 0, 0), glm::ivec3(0, 1, 0), glm::ivec3(0, 0, 1)})
+                    solid +=
+                        (f.at(i + d.x, j + d.y, k + d.z) > 0.0f) + (f.at(i - d.x, j - d.y, k - d.z) > 0.0f);
+                if (solid < 2) continue;
+                f.values[f.index(i, j, k)] = 0.0f;
+                ++zeroed;
+            }
+    ASSERT_GT(zeroed, 10u);
+    MarchingCubesMesher mesher;
+    Mesh m;
+    const MeshStats stats = mesher.meshInto(f, {2, 8}, m);
+    EXPECT_GT(stats.zeroAreaTriangles, 0u);
+    const test::Topology t = test::topology(m);
+    EXPECT_EQ(t.zeroAreaTriangles, 0u);
+    EXPECT_EQ(t.degenerateTriangles, 0u);
+    EXPECT_EQ(t.boundaryEdges, 0u);
+    EXPECT_EQ(t.nonManifoldEdges, 0u);
+    EXPECT_EQ(t.inconsistentEdges, 0u);
+    EXPECT_EQ(t.eulerCharacteristic, 2);
+    for (uint32_t i : m.indices) ASSERT_LT(i, m.vertexCount());
+    // The same mesh whatever the blocks and threads.
+    EXPECT_EQ(test::canonicalTriangles(mesher.mesh(f, {1, 1000})), test::canonicalTriangles(m));
+}
+
+// A ball the grid cuts on all six faces, capped (mesh.capBounds, capGridBounds): closed, one sphere's
+// topology, with flat caps on the bounds whose normals point straight out of the solid.
+TEST(MarchingCubesMesher, CappedBoundsCloseASurfaceTheGridCuts)
+{
+    ScalarField f = test::sampleField(glm::ivec3(33), glm::vec3(-1), glm::vec3(1),
+                                      [](glm::vec3 p) { return 1.3f - glm::length(p); });
+    MarchingCubesMesher mesher;
+    EXPECT_GT(test::topology(mesher.mesh(f, {2, 8})).boundaryEdges, 0u) << "uncapped, the grid cuts it open";
+    capGridBounds(f);
+    const Mesh m = mesher.mesh(f, {2, 8});
+    const test::Topology t = test::topology(m);
+    EXPECT_EQ(t.boundaryEdges, 0u);
+    EXPECT_EQ(t.nonManifoldEdges, 0u);
+    EXPECT_EQ(t.inconsistentEdges, 0u);
+    EXPECT_EQ(t.zeroAreaTriangles, 0u);
+    EXPECT_EQ(t.eulerCharacteristic, 2);
+    int caps[6] = {};
+    float worstCentre = 1;
+    for (size_t i = 0; i < m.vertexCount(); ++i) {
+        const glm::vec3 p = m.positions[i], nrm = m.normals[i];
+        for (int a = 0; a < 3; ++a) {
+            ASSERT_LE(std::abs(p[a]), 1.0f) << "inside the grid";
+            if (std::abs(p[a]) < 1.0f) continue;
+            const float out = p[a] > 0 ? 1.0f : -1.0f;
+            ++caps[a * 2 + (p[a] > 0)];
+            ASSERT_GT(nrm[a] * out, 0.0f) << "a cap's normal points out of the solid";
+            // Away from the rim (the ball reaches 0.83 into each face) the cap is flat: normal = the axis.
+            glm::vec2 along(p[(a + 1) % 3], p[(a + 2) % 3]);
+            if (glm::length(along) < 0.6f) worstCentre = std::min(worstCentre, nrm[a] * out);
+        }
+    }
+    for (int face = 0; face < 6; ++face) EXPECT_GT(caps[face], 100) << "face " << face;
+    EXPECT_GT(worstCentre, 0.9999f);
 }
 
 } // namespace

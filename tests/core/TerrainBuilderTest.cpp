@@ -1,6 +1,7 @@
 #include "TerrainBuilder.h"
-#include "ProjectFile.h"
 #include "OrbitCamera.h"
+#include "ProjectFile.h"
+#include "TestFields.h"
 
 #include <glm/common.hpp>
 #include <glm/mat4x4.hpp>
@@ -83,6 +84,54 @@ TEST(TerrainBuilder, TheBundledProjectsOpenWithTheWholeTerrainInViewAt16By9)
         EXPECT_LE(tallest, 0.95f) << name << ": the terrain runs off the top or bottom of the frame";
         EXPECT_GT(std::max(widest, tallest), 0.6f) << name << ": the terrain is small in the frame";
     }
+}
+
+// mesh.capBounds closes the default project where its rock meets the grid's bounds (the pillars' tops
+// were hollow tubes, the sides open where the rock is cut): every edge in exactly two triangles, wound
+// consistently, the caps facing out of the solid. Off (the default), the bundled look keeps its openings.
+TEST(TerrainBuilder, CappingClosesTheDefaultProjectWhereItMeetsTheBounds)
+{
+    const auto load = [](const QStringList& sets) {
+        const ProjectLoad r = loadProject(
+            QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json"),
+            QStringList{QStringLiteral("grid.voxelsPerBlock=16"), QStringLiteral("ao.strength=0")} + sets);
+        EXPECT_TRUE(r.ok());
+        return *r.project;
+    };
+    Mesh open, closed;
+    TerrainBuilder().build(load({}), open, 2);
+    const Project capped = load({QStringLiteral("mesh.capBounds=true")});
+    TerrainBuilder().build(capped, closed, 2);
+    const test::Topology o = test::topology(open), c = test::topology(closed);
+    EXPECT_GT(o.boundaryEdges, 100u) << "off by default: the bundled look is unchanged";
+    ASSERT_GT(closed.triangleCount(), open.triangleCount());
+    EXPECT_EQ(c.boundaryEdges, 0u);
+    EXPECT_EQ(c.nonManifoldEdges, 0u);
+    EXPECT_EQ(c.inconsistentEdges, 0u) << "the caps are wound as the rest of the mesh";
+    EXPECT_EQ(c.degenerateTriangles, 0u);
+    EXPECT_EQ(c.zeroAreaTriangles, 0u);
+
+    // The caps lie on the bounds and face out of the solid: a triangle with its three vertices on one face
+    // of the box has its geometric normal and its vertices' normals pointing out through that face.
+    const glm::vec3 lo = capped.grid.boundsMin, hi = capped.grid.boundsMax;
+    int capsPerFace[6] = {};
+    for (size_t t = 0; t < closed.triangleCount(); ++t) {
+        const uint32_t* v = &closed.indices[t * 3];
+        const glm::vec3 a = closed.positions[v[0]], b = closed.positions[v[1]], d = closed.positions[v[2]];
+        for (int axis = 0; axis < 3; ++axis)
+            for (int side = 0; side < 2; ++side) {
+                const float bound = side ? hi[axis] : lo[axis];
+                if (a[axis] != bound || b[axis] != bound || d[axis] != bound) continue;
+                ++capsPerFace[axis * 2 + side];
+                const float out = side ? 1.0f : -1.0f;
+                ASSERT_GT(glm::cross(b - a, d - a)[axis] * out, 0.0f) << "cap triangle " << t << " faces in";
+                for (int k = 0; k < 3; ++k)
+                    ASSERT_GT(closed.normals[v[k]][axis] * out, 0.0f) << "cap vertex " << v[k];
+            }
+    }
+    // The pillars' tops (about 200 cap triangles at this resolution), and the rock cut on every other side.
+    EXPECT_GT(capsPerFace[3], 100) << "the pillars' tops";
+    for (int face = 0; face < 6; ++face) EXPECT_GT(capsPerFace[face], 0) << "face " << face;
 }
 
 } // namespace

@@ -18,6 +18,8 @@ Topology topology(const Mesh& m)
     for (size_t i = 0; i < m.triangleCount(); ++i) {
         const uint32_t v[3] = {m.indices[i * 3], m.indices[i * 3 + 1], m.indices[i * 3 + 2]};
         if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) ++t.degenerateTriangles;
+        const glm::vec3 &a = m.positions[v[0]], &b = m.positions[v[1]], &c = m.positions[v[2]];
+        if (a == b || b == c || a == c) ++t.zeroAreaTriangles;
         for (int e = 0; e < 3; ++e) ++directed[{v[e], v[(e + 1) % 3]}];
     }
     std::map<std::pair<uint32_t, uint32_t>, int> undirected;

@@ -17,6 +17,7 @@ struct Topology {
     size_t inconsistentEdges = 0; // edges used twice in the same direction (flipped winding)
     long long eulerCharacteristic = 0;
     size_t degenerateTriangles = 0; // a repeated index
+    size_t zeroAreaTriangles = 0;   // two vertices at the same place (distinct indices or not)
 };
 Topology topology(const Mesh& m);
 

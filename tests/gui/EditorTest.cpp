@@ -17,11 +17,13 @@
 #include "TexturesDock.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -123,6 +125,48 @@ private Q_SLOTS:
         QVERIFY(w.project().density.radius != 0.45f);
         undo->trigger();
         QCOMPARE(w.project().density.radius, 0.45f);
+    }
+
+    // mesh.capBounds is a check box in the Density dock's Surface group: checking it closes the mesh where
+    // the rock meets the grid's bounds (a rebuild, with more triangles: the caps), one undo step; undo
+    // rebuilds the open mesh.
+    void closingTheMeshAtTheBoundsIsASurfaceSettingWithUndo()
+    {
+        MainWindow w;
+        openAndWait(w, kSphere);
+        QDoubleSpinBox* radius = spinBoxOf(w, "density.radius");
+        QVERIFY(radius);
+        const int first = w.meshesShown();
+        radius->setValue(1.3); // a ball the grid's bounds cut on all six sides
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshesShown() > first && w.meshStatus().contains(QLatin1String("AO")),
+                                 60000);
+        const QString open = w.meshStatus();
+        auto* editor = w.findChild<strata::ui::ParamEditor*>(QStringLiteral("mesh.capBounds"));
+        QVERIFY(editor);
+        QWidget* up = editor->parentWidget();
+        while (up && !qobject_cast<QGroupBox*>(up)) up = up->parentWidget();
+        auto* group = qobject_cast<QGroupBox*>(up);
+        QVERIFY(group);
+        QCOMPARE(group->title(), QStringLiteral("Surface"));
+        auto* check = editor->findChild<QCheckBox*>();
+        QVERIFY(check);
+        QVERIFY(!check->isChecked());
+        const int steps = w.document()->undoStack()->count();
+        const int meshes = w.meshesShown();
+        check->click();
+        QVERIFY(w.project().mesh.capBounds);
+        QCOMPARE(w.document()->undoStack()->count(), steps + 1);
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshesShown() > meshes && w.meshStatus().contains(QLatin1String("AO")),
+                                 60000);
+        const QString capped = w.meshStatus();
+        QVERIFY2(capped != open, qPrintable(capped)); // the caps' triangles
+        const int cappedMeshes = w.meshesShown();
+        w.findChild<QAction*>(QStringLiteral("actionUndo"))->trigger();
+        QVERIFY(!w.project().mesh.capBounds);
+        QVERIFY(!check->isChecked());
+        QTRY_VERIFY_WITH_TIMEOUT(
+            w.meshesShown() > cappedMeshes && w.meshStatus().contains(QLatin1String("AO")), 60000);
+        QCOMPARE(w.meshStatus().section(QLatin1Char(' '), 0, 0), open.section(QLatin1Char(' '), 0, 0));
     }
 
     void parameterRowsExplainThemselvesAndReset()

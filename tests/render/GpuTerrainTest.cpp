@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <map>
 #include <random>
+#include <tuple>
 
 namespace strata::render {
 namespace {
@@ -93,9 +94,10 @@ TEST_F(GpuTerrain, DensityAgreesWithTheCpuAtRandomPointsNoiseIncluded)
 }
 
 // The GPU mesh of a project against the CPU path's: triangle counts, every GPU vertex on the CPU surface
-// with the same normal, and the mean occlusion difference within `aoTolerance`.
+// with the same normal, and the mean occlusion difference within `aoTolerance`. The GPU mesh in `gpuMesh`
+// when given.
 void expectGpuMeshMatchesCpu(const Project& p, const char* name, const GpuTerrainMesher::Limits& limits,
-                             double aoTolerance)
+                             double aoTolerance, Mesh* gpuMesh = nullptr)
 {
     TerrainBuilder builder;
     Mesh cpu;
@@ -136,6 +138,25 @@ void expectGpuMeshMatchesCpu(const Project& p, const char* name, const GpuTerrai
     const double meanAo = aoDiff / double(std::max<size_t>(matched, 1));
     EXPECT_LT(meanAo, aoTolerance) << name << ": mean AO difference";
     gpu.release();
+    if (gpuMesh) *gpuMesh = m;
+}
+
+// Edges in one triangle only, edges matched by their end points' places rather than their indices (the
+// GPU mesh repeats the vertices on block seams, at the same place); edges of no length are left out.
+size_t openEdgesByPlace(const Mesh& m)
+{
+    using Point = std::tuple<float, float, float>;
+    std::map<std::pair<Point, Point>, int> uses;
+    for (size_t t = 0; t < m.triangleCount(); ++t)
+        for (int e = 0; e < 3; ++e) {
+            const glm::vec3 a = m.positions[m.indices[t * 3 + size_t(e)]];
+            const glm::vec3 b = m.positions[m.indices[t * 3 + size_t((e + 1) % 3)]];
+            if (a == b) continue;
+            Point pa{a.x, a.y, a.z}, pb{b.x, b.y, b.z};
+            if (pb < pa) std::swap(pa, pb);
+            ++uses[{pa, pb}];
+        }
+    return size_t(std::count_if(uses.begin(), uses.end(), [](const auto& u) { return u.second == 1; }));
 }
 
 // Long occlusion rays from the 4x-subsampled field, as the CPU takes them (llvmpipe's default): the same
@@ -149,6 +170,30 @@ TEST_F(GpuTerrain, MeshesOfTheBundledProjectsAgreeWithTheCpuMesher)
         expectGpuMeshMatchesCpu(bundled(name), name, limits, 1e-3);
 }
 
+// mesh.capBounds on both meshers: the GPU's density pass caps the grid's faces as core's capGridBounds does,
+// so the meshes agree (the default project on a coarse grid; a ball the grid cuts on all six faces), and
+// the GPU's mesh is closed as the CPU's is.
+TEST_F(GpuTerrain, CappedMeshesAgreeWithTheCpuMesherAndAreClosed)
+{
+    GpuTerrainMesher::Limits limits;
+    limits.longRange = GpuTerrainMesher::Limits::LongRange::CoarseField;
+    Project cascades = bundled("cascades");
+    cascades.grid.voxelsPerBlock = 16;
+    Project ball = bundled("sphere");
+    ball.grid.voxelsPerBlock = 24;
+    ball.density.radius = 1.3f;
+    for (Project* p : {&cascades, &ball}) {
+        const char* name = p == &ball ? "capped ball" : "capped cascades";
+        Mesh open, closed;
+        expectGpuMeshMatchesCpu(*p, name, limits, 1e-3, &open);
+        p->mesh.capBounds = true;
+        expectGpuMeshMatchesCpu(*p, name, limits, 1e-3, &closed);
+        EXPECT_GT(openEdgesByPlace(open), 100u) << name << ": uncapped, the grid cuts it open";
+        EXPECT_GT(closed.triangleCount(), open.triangleCount()) << name;
+        EXPECT_EQ(openEdgesByPlace(closed), 0u) << name;
+    }
+}
+
 // Long rays from the density function (hardware drivers' default, as Geiss takes them): the CPU's coarse
 // field is within its resolution of the function, so the occlusion agrees within a few hundredths.
 TEST_F(GpuTerrain, LongRaysFromTheDensityFunctionAgreeWithTheCpu)
@@ -156,6 +201,11 @@ TEST_F(GpuTerrain, LongRaysFromTheDensityFunctionAgreeWithTheCpu)
     GpuTerrainMesher::Limits limits;
     limits.longRange = GpuTerrainMesher::Limits::LongRange::Function;
     for (const char* name : {"torus", "terrain"}) expectGpuMeshMatchesCpu(bundled(name), name, limits, 0.03);
+    // Capped, the function's long rays read uncapped density beside the grid's faces where the field's read
+    // capped samples: only rays that run along a face differ (the others leave the volume or never reach it).
+    Project capped = bundled("terrain");
+    capped.mesh.capBounds = true;
+    expectGpuMeshMatchesCpu(capped, "capped terrain", limits, 0.03);
 }
 
 // Passes that read the field from the storage buffer (hardware drivers' default, for grids larger than a
