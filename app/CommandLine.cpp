@@ -403,7 +403,7 @@ QString limitsText()
                "Limits (docs/project-format.md, \"Limits\"):\n"
                "  project file, and the project an image carries   %1 (saving a larger one is refused)\n"
                "  density grid of a project                        %2 of samples\n"
-               "  memory budget of a terrain build                 %3 (default: a quarter of this machine's %4;\n"
+               "  memory budget of a terrain build                 %3 (default: a quarter of the %4 this process may have;\n"
                "                                                   --memory-budget, STRATA_MEMORY_BUDGET or\n"
                "                                                   the studio's Edit > Memory Budget)\n"
                "    counts the samples, the mesher's scratch (%5 per block plus its edge caches), %6 per\n"
@@ -505,6 +505,7 @@ int runCommandLine(const QStringList& args)
         return usage(
             QStringLiteral("unknown command '%1' (the studio opens one project: strata PROJECT)").arg(first));
     }
+    if (auto problem = memoryBudgetEnvironmentProblem()) return usage(*problem);
     int exitCode = 0;
     const std::optional<Options> o = parse(args, exitCode);
     if (!o) return exitCode;

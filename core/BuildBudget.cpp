@@ -3,6 +3,7 @@
 #include "MarchingCubesTables.h"
 #include "ParallelFor.h"
 
+#include <QFile>
 #include <QRegularExpression>
 #include <QStringList>
 
@@ -30,7 +31,7 @@ double environmentBudget()
         if (!text || !*text) return 0.0;
         QString error;
         const auto bytes = parseByteSize(QString::fromLocal8Bit(text), error);
-        return bytes ? *bytes : 0.0; // a malformed value is the CLI's to report (it reads it again)
+        return bytes ? *bytes : 0.0; // malformed: memoryBudgetEnvironmentProblem() says so
     }();
     return fromEnvironment;
 }
@@ -94,7 +95,26 @@ QString driversOfMeshSize(const Project& p)
 double physicalMemoryBytes()
 {
     const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
-    return pages > 0 && pageSize > 0 ? double(pages) * double(pageSize) : 0.0;
+    double bytes = pages > 0 && pageSize > 0 ? double(pages) * double(pageSize) : 0.0;
+    // In a container or a CI job the memory this process may use is its control group's limit, not the
+    // host's: past it the kernel kills, where a budget would have refused.
+    for (const char* limitFile : {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
+        QFile f(QString::fromLatin1(limitFile));
+        if (!f.open(QIODevice::ReadOnly)) continue;
+        bool ok = false;
+        const double limit = f.readLine().trimmed().toDouble(&ok); // "max" when unlimited: not a number
+        if (ok && limit > 0 && (bytes == 0 || limit < bytes)) bytes = limit;
+    }
+    return bytes;
+}
+
+std::optional<QString> memoryBudgetEnvironmentProblem()
+{
+    const QByteArray text = qgetenv("STRATA_MEMORY_BUDGET");
+    if (text.isEmpty()) return std::nullopt;
+    QString error;
+    if (parseByteSize(QString::fromLocal8Bit(text), error)) return std::nullopt;
+    return QStringLiteral("STRATA_MEMORY_BUDGET: %1").arg(error);
 }
 
 double defaultBuildBudgetBytes()
@@ -247,7 +267,7 @@ QString meshOverBudgetMessage(const Project& p, double budget, size_t triangles,
 {
     (void)budget;
     return QStringLiteral("the mesh passed the memory budget with %1 million triangles after %2% of the grid "
-                          "(stopped there, nothing kept); %3; %4")
+                          "(stopped there); %3; %4")
         .arg(double(triangles) / 1e6, 0, 'f', 1)
         .arg(fraction * 100.0, 0, 'f', 0)
         .arg(budgetSource(), driversOfMeshSize(p));

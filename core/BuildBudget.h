@@ -9,8 +9,9 @@
 //   1. before sampling: the samples and the per-block scratch, which the grid settings fix;
 //   2. before sampling too, only when the grid's worst case (every cell crossed) does not fit: the
 //      surface's size estimated from the density function at a few thousand random cells;
-//   3. while meshing: the bytes the blocks hold, so that an estimate that was low still stops at the
-//      budget, never past it.
+//   3. while meshing: the blocks' vertices and triangles at the per-vertex and per-triangle costs below,
+//      so that an estimate that was low still stops near the budget (the costs are estimates: vector
+//      growth and the studio's extra copies can take a build some way past them).
 // A refused build says which parameters drive its size; callers keep what they had (the studio its
 // last good mesh).
 
@@ -24,7 +25,8 @@
 
 namespace strata {
 
-// The machine's physical memory in bytes (sysconf), 0 when unknown.
+// The memory this process may have: the machine's physical memory, or its control group's limit when
+// lower (a container, a CI job); 0 when unknown.
 double physicalMemoryBytes();
 // A quarter of the physical memory, or 2 GiB when it is unknown: the rest is the desktop's, the GL
 // driver's (llvmpipe keeps every buffer in RAM), the textures' and the other programs'.
@@ -35,6 +37,8 @@ double defaultBuildBudgetBytes();
 double buildBudgetBytes();
 // 0 restores the default.
 void setBuildBudgetBytes(double bytes);
+// Why STRATA_MEMORY_BUDGET is not a size, when it is set and is not (it is then ignored).
+std::optional<QString> memoryBudgetEnvironmentProblem();
 
 // "6GiB", "512 MiB", "2G", "1.5e9": a byte count with an optional binary unit (K, M, G, T; with or
 // without "iB"/"B"); nullopt with `error` naming what was wrong.

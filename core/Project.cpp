@@ -47,6 +47,13 @@ void copyViewState(const Project& from, Project& to)
     to.materials.wipePosition = from.materials.wipePosition;
 }
 
+bool sameViewState(const Project& a, const Project& b)
+{
+    Project viewOfB = a;
+    copyViewState(b, viewOfB);
+    return viewOfB == a;
+}
+
 bool differsInViewStateOnly(const Project& a, const Project& b)
 {
     if (a == b) return false;

@@ -39,6 +39,8 @@ struct Project {
 // image reopens on what it showed), but never an undo step, and a change of it alone does not make the
 // project modified. The one list of those fields.
 void copyViewState(const Project& from, Project& to);
+// Whether a and b have the same view state.
+bool sameViewState(const Project& a, const Project& b);
 // Whether a and b differ in view state only.
 bool differsInViewStateOnly(const Project& a, const Project& b);
 

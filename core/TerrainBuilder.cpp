@@ -22,6 +22,7 @@ bool TerrainBuilder::buildMesh(const Project& project, Mesh& out, TerrainBuildSt
     const GridGeometry geometry = GridGeometry::fromSettings(project.grid);
     stats.voxels = size_t(geometry.cells().x) * size_t(geometry.cells().y) * size_t(geometry.cells().z);
     stats.error.clear();
+    if (cancelled(cancel)) return false;
     const double budget = budgetBytes_ > 0 ? budgetBytes_ : buildBudgetBytes();
     if (auto refused = checkBuildBudget(project, *density_, budget, threads)) {
         stats.error = *refused;

@@ -330,8 +330,22 @@ int GpuTerrainMesher::request(const Project& project)
     if (build_.fence) glDeleteSync(build_.fence);
     build_ = Build{};
     refusal_.clear();
-    if (auto refused = checkBuildBudget(project, DensityKernel(project.density), budget())) {
-        refusal_ = refused->toStdString();
+    // Back to the mesh drawn (an undo after a refused edit): nothing to build, nothing to check.
+    if (sameLayout && std::all_of(state_.begin(), state_.end(), [&](const BlockState& st) {
+            return st.key == keys[size_t(&st - state_.data())];
+        }))
+        return 0;
+    // On the GUI thread: the estimate (~0.1 s when the grid's worst case does not fit) runs once per
+    // density, grid and budget, not on every step of a slider that moves something else.
+    const double allowed = budget();
+    if (budgetCheckedFor_ != fieldCommon || budgetCheckedAt_ != allowed) {
+        const auto refused = checkBuildBudget(project, DensityKernel(project.density), allowed);
+        budgetRefusal_ = refused ? refused->toStdString() : std::string();
+        budgetCheckedFor_ = fieldCommon;
+        budgetCheckedAt_ = allowed;
+    }
+    if (!budgetRefusal_.empty()) {
+        refusal_ = budgetRefusal_;
         return 0;
     }
     requested_ = project;

@@ -147,6 +147,9 @@ private:
     std::string refusal_;
     double budgetBytes_ = 0;
     std::optional<Project> requested_; // for the refusal message, when the pools outgrow the budget
+    uint64_t budgetCheckedFor_ = 0;    // the density and grid the last budget check was for
+    double budgetCheckedAt_ = 0;       // and the budget
+    std::string budgetRefusal_;        // its outcome
     double budget() const;
     GpuDensity density_;
     // Whether the passes read the field through a buffer texture (Limits::fieldReads).

@@ -158,7 +158,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
     auto meshRefused = [this](const QString& reason) {
         busy_->setVisible(rebuilder_->busy());
         if (rebuilder_->busy()) return; // a newer edit is being built: its outcome will say
-        const bool hadMesh = meshesShown_ > 0;
+        const bool hadMesh = meshOfThisDocument_;
         // The viewport says it where the artist looks; the status bar holds the whole reason.
         rebuilding_->setRefusal(hadMesh ? tr("Not rebuilt: over the memory budget (Edit > Memory Budget...). "
                                              "The previous mesh is shown; the status bar says why.")
@@ -166,6 +166,7 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
                                              "The status bar says why."));
         if (glFailure_.isEmpty())
             meshLabel_->setText(tr("%1: not built, over the memory budget").arg(documentName()));
+        if (!hadMesh) viewport_->setMesh(nullptr); // what it shows is the last project's
         notify(hadMesh ? tr("Terrain not rebuilt (the last mesh stays): %1").arg(reason)
                        : tr("Terrain not built: %1").arg(reason));
     };
@@ -188,6 +189,8 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
         busy_->setVisible(false);
         rebuilding_->setStage(QString());
         ++meshesShown_;
+        meshOfThisDocument_ = true;
+        if (noticeLabel_->toolTip().startsWith(tr("Terrain not"))) notify(QString()); // it is now
         triangles_ = s.triangles;
         lastRebuild_ = tr("%1 ms").arg(s.lastRebuildMs, 0, 'f', 0);
         lastMesh_.reset(); // the GPU's mesh stays on the GPU: exports mesh again
@@ -891,6 +894,7 @@ void MainWindow::autosaveNow()
 void MainWindow::onProjectChanged(const Project& before, const Project& after)
 {
     const bool reset = doc_->isResetting();
+    if (reset) meshOfThisDocument_ = false; // the viewport's mesh, if any, is the last document's
     // Orbiting changes only a camera, many times a second: the viewport already shows it.
     Project withoutCameras = before;
     withoutCameras.camera = after.camera;
@@ -981,13 +985,12 @@ void MainWindow::applyMaterialPreset(const QString& name)
 {
     const auto preset = strata::applyMaterialPreset(name, project().materials);
     if (!preset) return;
+    // Panes (document) and how they are shown (view: the material view, its camera, the wipe) in one step,
+    // which takes its view both ways (ProjectDocument).
     doc_->edit(tr("Material layout %1").arg(name), [&](Project& p) {
-        const CameraSettings camera = p.materials.camera;
         p.materials = *preset;
-        p.materials.camera = camera; // the camera is the view's: set below, outside the undo history
         p.view.mode = ViewMode::Materials;
     });
-    doc_->setMaterialCamera(preset->camera);
 }
 
 QString MainWindow::presetTitle(const QString& name)
@@ -1038,6 +1041,7 @@ void MainWindow::onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuil
     busy_->setVisible(rebuilder_->busy());
     if (!rebuilder_->busy()) rebuilding_->setStage(QString());
     ++meshesShown_;
+    meshOfThisDocument_ = true;
     if (noticeLabel_->toolTip().startsWith(tr("Terrain not"))) notify(QString()); // it is now
     triangles_ = mesh->triangleCount();
     lastRebuild_ = tr("%1 ms").arg(stats.totalMs(), 0, 'f', 0);

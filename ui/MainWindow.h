@@ -189,6 +189,7 @@ private:
     QString lastRebuild_;
     size_t triangles_ = 0;
     int meshesShown_ = 0;
+    bool meshOfThisDocument_ = false; // a mesh of the open project was drawn (a refusal keeps it)
     CameraSettings savedCamera_; // as the project file has them
     CameraSettings savedMaterialCamera_;
     QString untitledName_;      // an unsaved project opened from an image: the image's file name

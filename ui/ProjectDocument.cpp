@@ -18,20 +18,18 @@ public:
         , gesture_(gesture)
     {
     }
-    void undo() override { doc_->apply(before_, false); }
-    // The first redo is the edit itself: it takes its view part too (a material layout shows the material
-    // view). Later ones, as every undo, leave the view as it is (core/Project.h, copyViewState).
-    void redo() override
-    {
-        doc_->apply(after_, first_);
-        first_ = false;
-    }
+    // An edit that changed the view too (a material layout shows the material view, or the wipe) takes
+    // its view with it both ways: undo gives back the view it replaced, redo the one it set. Any other
+    // leaves the view as it is (core/Project.h, copyViewState).
+    void undo() override { doc_->apply(before_, withView_); }
+    void redo() override { doc_->apply(after_, withView_); }
     int id() const override { return 1; } // every edit is this command; mergeWith decides
     bool mergeWith(const QUndoCommand* other) override
     {
         const auto* o = static_cast<const ProjectEditCommand*>(other);
         if (gesture_ == 0 || o->gesture_ != gesture_ || o->key_ != key_ || key_.isEmpty()) return false;
         after_ = o->after_;
+        withView_ = withView_ || o->withView_;
         setObsolete(after_ == before_); // a drag back to where it started leaves no step
         return true;
     }
@@ -41,7 +39,7 @@ private:
     Project before_, after_;
     QString key_;
     int gesture_;
-    bool first_ = true;
+    bool withView_ = !sameViewState(before_, after_);
 };
 
 ProjectDocument::ProjectDocument(QObject* parent)

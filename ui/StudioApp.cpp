@@ -1,6 +1,7 @@
 #include "StudioApp.h"
 
 #include "MainWindow.h"
+#include "BuildBudget.h"
 #include "MemoryBudgetSetting.h"
 
 #include <QApplication>
@@ -42,6 +43,8 @@ int runStudio(int& argc, char** argv, const QString& projectPath)
     QApplication::setApplicationName(QStringLiteral("Strata"));
     QApplication::setOrganizationName(QStringLiteral("Strata"));
     applyStoredMemoryBudget(); // before the first build
+    if (auto problem = memoryBudgetEnvironmentProblem())
+        std::fprintf(stderr, "strata: %s; using the default\n", qPrintable(*problem));
     MainWindow window;
     // A first start opens on most of the screen (the docks need room); later starts restore the last size.
     if (!QSettings().contains(QStringLiteral("window/geometry"))) {

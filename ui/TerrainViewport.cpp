@@ -118,8 +118,8 @@ void TerrainViewport::paintGL()
         glClear(GL_COLOR_BUFFER_BIT);
         return;
     }
-    if (meshDirty_ && mesh_) {
-        renderer_->upload(*mesh_);
+    if (meshDirty_) {
+        renderer_->upload(mesh_ ? *mesh_ : Mesh{}); // none: draw no terrain (another project's would mislead)
         meshDirty_ = false;
     }
     if (texturesDirty_) {
@@ -199,6 +199,7 @@ void TerrainViewport::requestTerrain(const Project& project)
         return;
     }
     if (!gpu_->refusal().empty()) Q_EMIT gpuMeshRefused(QString::fromStdString(gpu_->refusal()));
+    else if (blocks == 0) Q_EMIT gpuMeshReady(gpu_->stats()); // the mesh drawn is the project's (again)
     if (blocks > 0) {
         Q_EMIT gpuMeshStarted();
         gpuTimer_->start();

@@ -618,28 +618,21 @@ namespace {
 const QStringList kHighFrequency = {"--set", "density.octaves[4].frequency=40", "--set",
                                     "density.octaves[4].amplitude=6"};
 
-// The largest resident set of any child this test process has waited for, in bytes.
-double peakChildRss()
-{
-    rusage usage{};
-    ::getrusage(RUSAGE_CHILDREN, &usage);
-    return double(usage.ru_maxrss) * 1024.0;
-}
-
 TEST(CliBudget, AHighFrequencyProjectIsRefusedUnder2GBWithTheDefaultBudget)
 {
     const double physical = double(::sysconf(_SC_PHYS_PAGES)) * double(::sysconf(_SC_PAGESIZE));
-    if (physical / 4 > 64.0 * 1024 * 1024 * 1024)
+    if (physical / 4 > 64.0 * 1024 * 1024 * 1024 || qEnvironmentVariableIsSet("STRATA_MEMORY_BUDGET"))
         GTEST_SKIP() << "this machine's default budget could hold the mesh";
     QTemporaryDir dir;
-    const CommandResult r = strata(QStringList{"mesh", kCascades, "-o", dir.filePath("m.ply"), "--set",
-                                               "grid.voxelsPerBlock=128"} +
-                                   kHighFrequency);
+    const MeasuredRun r = strataMeasured(QStringList{"mesh", kCascades, "-o", dir.filePath("m.ply"), "--set",
+                                                     "grid.voxelsPerBlock=128"} +
+                                             kHighFrequency,
+                                         dir.filePath("err.txt"));
     EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("the mesh would hold about")) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("density.octaves[4].frequency = 40")) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("a quarter") || r.err.contains("the memory budget is")) << r.err.toStdString();
-    EXPECT_LT(peakChildRss(), 2.0e9) << "refused before the samples and the mesh were made";
+    EXPECT_LT(double(r.peakRssKb) * 1024.0, 2.0e9) << "refused before the samples and the mesh were made";
     EXPECT_FALSE(QFileInfo::exists(dir.filePath("m.ply")));
 }
 
@@ -662,6 +655,10 @@ TEST(CliBudget, TheBudgetIsAnOptionAndTheLimitsAreListed)
                                      {"STRATA_MEMORY_BUDGET=300MiB"});
     EXPECT_EQ(env.exitCode, 1);
     EXPECT_TRUE(env.err.contains("the memory budget is 300 MiB")) << env.err.toStdString();
+
+    const CommandResult badEnv = strata({"validate", kCascades}, {"STRATA_MEMORY_BUDGET=8M"});
+    EXPECT_EQ(badEnv.exitCode, 2) << "a malformed budget is said, not ignored";
+    EXPECT_TRUE(badEnv.err.contains("STRATA_MEMORY_BUDGET: '8M' is too small")) << badEnv.err.toStdString();
 
     const CommandResult bad = strata({"mesh", kCascades, "-o", dir.filePath("m.obj"), "--memory-budget", "lots"});
     EXPECT_EQ(bad.exitCode, 2);

@@ -32,7 +32,14 @@ TEST(BuildBudget, TheDefaultIsAQuarterOfTheMachinesMemory)
     ASSERT_TRUE(meminfo.open(QIODevice::ReadOnly));
     const QByteArray first = meminfo.readLine(); // "MemTotal:       24612345 kB"
     ASSERT_TRUE(first.startsWith("MemTotal:"));
-    const double totalBytes = first.mid(9).trimmed().split(' ').first().toDouble() * 1024.0;
+    double totalBytes = first.mid(9).trimmed().split(' ').first().toDouble() * 1024.0;
+    QFile group(QStringLiteral("/sys/fs/cgroup/memory.max")); // a container's limit, when lower
+    if (group.open(QIODevice::ReadOnly)) {
+        bool limited = false;
+        const double limit = group.readLine().trimmed().toDouble(&limited);
+        if (limited && limit < totalBytes) totalBytes = limit;
+    }
+    if (qEnvironmentVariableIsSet("STRATA_MEMORY_BUDGET")) GTEST_SKIP() << "the environment sets the budget";
     // MemTotal leaves out what the kernel reserved: a little below the physical pages.
     EXPECT_NEAR(defaultBuildBudgetBytes(), totalBytes / 4.0, totalBytes / 4.0 * 0.05);
     setBuildBudgetBytes(0);
@@ -84,7 +91,7 @@ TEST(BuildBudget, AHighFrequencyProjectIsRefusedBeforeAnySampleNamingTheOctave)
     TerrainBuildStats stats;
     EXPECT_FALSE(builder.buildMesh(p, m, stats, 2));
     EXPECT_TRUE(m.empty());
-    EXPECT_TRUE(builder.field().values.empty()) << "refused before sampling";
+    EXPECT_EQ(stats.densityMs, 0.0) << "refused before sampling";
     const std::string message = stats.error.toStdString();
     EXPECT_NE(message.find("the mesh would hold about"), std::string::npos) << message;
     EXPECT_NE(message.find("density.octaves[4].frequency = 40"), std::string::npos) << message;
@@ -101,7 +108,7 @@ TEST(BuildBudget, MillionsOfTinyBlocksAreRefusedForTheirScratch)
     Mesh m;
     TerrainBuildStats stats;
     EXPECT_FALSE(builder.buildMesh(p, m, stats, 2));
-    EXPECT_TRUE(builder.field().values.empty());
+    EXPECT_EQ(stats.densityMs, 0.0) << "refused before sampling";
     const std::string message = stats.error.toStdString();
     EXPECT_NE(message.find("before its first triangle"), std::string::npos) << message;
     EXPECT_NE(message.find("raise grid.voxelsPerBlock"), std::string::npos) << message;

@@ -32,6 +32,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QScopeGuard>
 #include <QElapsedTimer>
 #include <QUndoStack>
 #include <QtTest>
@@ -284,6 +285,7 @@ private Q_SLOTS:
     void aBuildOverTheMemoryBudgetKeepsTheLastMesh()
     {
         strata::setBuildBudgetBytes(32.0 * 1024 * 1024);
+        const auto restore = qScopeGuard([] { strata::setBuildBudgetBytes(0); });
         MainWindow w;
         w.resize(900, 600);
         w.show();
@@ -309,7 +311,6 @@ private Q_SLOTS:
         QTRY_VERIFY(w.rebuildIndicator()->isHidden());
         QCOMPARE(w.meshStatus().section(QLatin1Char('|'), 0, 1), before.section(QLatin1Char('|'), 0, 1));
         QVERIFY2(!w.notice().contains(QLatin1String("Terrain not rebuilt")), qPrintable(w.notice()));
-        strata::setBuildBudgetBytes(0);
     }
 
     // Where the artist looks is view state: switching views, the debug view and the wipe are no undo
@@ -346,8 +347,11 @@ private Q_SLOTS:
         action("actionMaterialPreset_figure8")->trigger();
         QCOMPARE(w.project().view.mode, strata::ViewMode::Materials);
         QCOMPARE(undo->count(), 1);
-        undo->undo();
-        QCOMPARE(w.project().view.mode, strata::ViewMode::Materials);
+        const strata::Project withLayout = w.project();
+        undo->undo(); // the layout goes with the view it showed
+        QCOMPARE(w.project().view.mode, strata::ViewMode::Terrain);
+        undo->redo(); // and comes back whole
+        QVERIFY(w.project() == withLayout);
 
         QVERIFY(w.saveAs(path));
         const strata::ProjectLoad saved = strata::loadProject(path);
@@ -401,7 +405,8 @@ private Q_SLOTS:
         // this small viewport takes 250-500 ms on llvmpipe while the rebuild holds both cores. The frame
         // budget of issue 12 (reduced resolution while something moves) is what brings it under; then this
         // expected failure passes and must go.
-        QEXPECT_FAIL("", "issue 12: frames on llvmpipe exceed the frame budget during rebuilds", Continue);
+        if (w.viewport()->lastFrameMs() > 100.0) // only frames over the budget are excused
+            QEXPECT_FAIL("", "issue 12: frames on llvmpipe exceed the frame budget during rebuilds", Continue);
         QVERIFY2(longest < 400, qPrintable(QStringLiteral("the GUI thread was blocked for %1 ms").arg(longest)));
     }
 
