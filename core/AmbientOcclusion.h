@@ -10,7 +10,13 @@
 // resolution elsewhere), long ones a 4x-subsampled copy, and a ray that leaves the volume escapes. On the
 // default project that is ~10x faster than evaluating the function for every long-range sample
 // (docs/benchmarks.md). The GPU path (shaders/mc_vertices.comp) does the same arithmetic.
+//
+// The CPU path takes the same samples with the same arithmetic as the first implementation (kept as
+// computeAmbientOcclusionReference, AmbientOcclusionReference.h) and gives the same values, but works
+// in vectors of four samples and reads the field only in cells that can block a ray
+// (AmbientOcclusionField.h): ~3.5x faster on the default project (docs/benchmarks.md).
 
+#include "AmbientOcclusionField.h"
 #include "Mesh.h"
 #include "ParallelFor.h"
 #include "ProjectSettings.h"
@@ -51,5 +57,8 @@ std::vector<glm::vec3> aoDirections(int n);
 // would darken walls with rock nobody sees, and evaluating it costs as much as the rest of the occlusion).
 void computeAmbientOcclusion(const ScalarField& field, const AoSettings& settings, Mesh& mesh,
                              int threads = 0, const CancelFlag* cancel = nullptr);
+// The same with the run's buffers in `workspace`, kept between runs by a caller that runs often.
+void computeAmbientOcclusion(const ScalarField& field, const AoSettings& settings, Mesh& mesh,
+                             AoWorkspace& workspace, int threads = 0, const CancelFlag* cancel = nullptr);
 
 } // namespace strata

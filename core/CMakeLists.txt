@@ -2,6 +2,8 @@
 # Depends on C++20, GLM and QtCore only: no GL, no widgets.
 add_library(strata_core STATIC
   AmbientOcclusion.cpp
+  AmbientOcclusionField.cpp
+  AmbientOcclusionReference.cpp
   DensityEvaluation.cpp
   DensityKernel.cpp
   FileOnDisk.cpp

@@ -50,6 +50,7 @@ bool TerrainBuilder::buildMesh(const Project& project, Mesh& out, TerrainBuildSt
         stats.error = meshOverBudgetMessage(project, budget, ms.trianglesAtStop, ms.fractionAtStop);
         // The samples are the budget's too: a builder that keeps them would hold them until its next build.
         field_ = ScalarField{};
+        occlusion_ = AoWorkspace{};
         return false;
     }
     return !cancelled(cancel);
@@ -60,7 +61,7 @@ bool TerrainBuilder::buildOcclusion(const Project& project, Mesh& mesh, TerrainB
 {
     if (!density_) return false;
     const auto t0 = std::chrono::steady_clock::now();
-    computeAmbientOcclusion(field_, project.ao, mesh, threads, cancel);
+    computeAmbientOcclusion(field_, project.ao, mesh, occlusion_, threads, cancel);
     stats.aoMs = msSince(t0);
     return !cancelled(cancel);
 }

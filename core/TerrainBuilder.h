@@ -3,6 +3,7 @@
 // Keeps its buffers between builds (the GUI rebuilds on every edit). The two stages are separate so a
 // caller can show the mesh before its occlusion is ready, and both can be cancelled.
 
+#include "AmbientOcclusionField.h"
 #include "DensityKernel.h"
 #include "MarchingCubesMesher.h"
 #include "Mesh.h"
@@ -51,6 +52,7 @@ private:
     double budgetBytes_ = 0;
     ScalarField field_;
     MarchingCubesMesher mesher_;
+    AoWorkspace occlusion_; // the occlusion's coarse copy and cell masks, kept like the field
     std::optional<DensityKernel> density_;
 };
 

@@ -7,6 +7,7 @@
 #include "ScalarField.h"
 
 #include "AmbientOcclusion.h"
+#include "AmbientOcclusionReference.h"
 #include "DensityEvaluation.h"
 #include "MarchingCubesMesher.h"
 #include "ParallelFor.h"
@@ -113,7 +114,10 @@ BENCHMARK(BM_MeshDefaultProject)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-void BM_AmbientOcclusionDefaultProject(benchmark::State& state)
+// Per-vertex AO of the default project's mesh, all cores, with its buffers kept between iterations as
+// TerrainBuilder keeps them; `Reference` is the first implementation (core/AmbientOcclusionReference.h),
+// run in the same binary so the ratio is measured in one run.
+template <class Compute> void aoDefaultProject(benchmark::State& state, Compute&& compute)
 {
     const Project p = Project::defaults();
     const DensityKernel density(p.density);
@@ -122,12 +126,26 @@ void BM_AmbientOcclusionDefaultProject(benchmark::State& state)
     MarchingCubesMesher mesher;
     Mesh mesh = mesher.mesh(field);
     for (auto _ : state) {
-        computeAmbientOcclusion(field, p.ao, mesh, 0);
+        compute(field, p.ao, mesh);
         benchmark::DoNotOptimize(mesh.ao.data());
     }
     state.counters["vertices"] = double(mesh.vertexCount());
 }
+void BM_AmbientOcclusionDefaultProject(benchmark::State& state)
+{
+    AoWorkspace workspace;
+    aoDefaultProject(state, [&](const ScalarField& f, const AoSettings& ao, Mesh& m) {
+        computeAmbientOcclusion(f, ao, m, workspace, 0);
+    });
+}
+void BM_AmbientOcclusionDefaultProjectReference(benchmark::State& state)
+{
+    aoDefaultProject(state, [](const ScalarField& f, const AoSettings& ao, Mesh& m) {
+        computeAmbientOcclusionReference(f, ao, m, 0);
+    });
+}
 BENCHMARK(BM_AmbientOcclusionDefaultProject)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_AmbientOcclusionDefaultProjectReference)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 } // namespace
 } // namespace strata::bench

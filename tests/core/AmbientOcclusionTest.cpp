@@ -1,13 +1,18 @@
 #include "AmbientOcclusion.h"
+#include "AmbientOcclusionField.h"
+#include "AmbientOcclusionReference.h"
 #include "DensityEvaluation.h"
 #include "MarchingCubesMesher.h"
 #include "Project.h"
+#include "ProjectFile.h"
+#include "TerrainBuilder.h"
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace strata {
 namespace {
@@ -123,6 +128,72 @@ TEST(AmbientOcclusion, RaysThatLeaveTheVolumeEscape)
     }
     EXPECT_GT(occluded, int(m.vertexCount() / 10)) << "the pillar and the ledge shade the ground";
     EXPECT_LE(differ, int(m.vertexCount() / 200));
+}
+
+// The faster occlusion (cell mask, rays in vectors) against the first implementation, kept as
+// computeAmbientOcclusionReference, on the default project: the same look. The new path takes the same
+// samples with the same arithmetic and skips only samples in cells that cannot block, so it should agree
+// exactly; the bounds leave room for a compiler that contracts the two paths' arithmetic differently
+// (a few rays flipping where a sample sits on the surface). Measured (GCC 12, -O3 -march=x86-64-v2,
+// 222,040 vertices, mean occlusion 0.222): mean |difference| 0, max 0, no vertex differs.
+TEST(AmbientOcclusion, MatchesTheReferenceOnTheDefaultProject)
+{
+    const ProjectLoad r =
+        loadProject(QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/cascades.strata.json"));
+    ASSERT_TRUE(r.ok());
+    const Project& p = *r.project;
+    TerrainBuilder builder;
+    Mesh fast;
+    TerrainBuildStats stats;
+    ASSERT_TRUE(builder.buildMesh(p, fast, stats));
+    Mesh reference = fast;
+    computeAmbientOcclusion(builder.field(), p.ao, fast, 2);
+    computeAmbientOcclusionReference(builder.field(), p.ao, reference, 2);
+    ASSERT_EQ(fast.ao.size(), reference.ao.size());
+    ASSERT_GT(fast.vertexCount(), 100000u);
+    double sum = 0, worst = 0, occluded = 0;
+    size_t differ = 0;
+    for (size_t v = 0; v < fast.vertexCount(); ++v) {
+        const double d = std::abs(double(fast.ao[v]) - double(reference.ao[v]));
+        sum += d;
+        worst = std::max(worst, d);
+        differ += d > 0 ? 1 : 0;
+        occluded += 1.0 - reference.ao[v];
+    }
+    const double mean = sum / double(fast.vertexCount());
+    std::printf("AO vs reference: %zu vertices, mean |d| %.3g, max |d| %.3g, %zu differ; mean occlusion %.4f\n",
+                fast.vertexCount(), mean, worst, differ, occluded / double(fast.vertexCount()));
+    EXPECT_GT(occluded / double(fast.vertexCount()), 0.05) << "the comparison needs occluded vertices";
+    EXPECT_LE(mean, 1e-4) << "mean absolute AO difference";
+    EXPECT_LE(worst, 0.125) << "max absolute AO difference: more than a ray or two of one vertex";
+    EXPECT_LE(differ, fast.vertexCount() / 1000) << "vertices whose AO differs at all";
+}
+
+// The cell mask marks exactly the cells with a corner > 0, on a field with odd sizes (partial bricks), a
+// one-point axis (the coarse copy of a thin grid) and non-finite samples.
+TEST(AmbientOcclusion, CellMaskMarksCellsWithAPositiveCorner)
+{
+    for (const glm::ivec3 points : {glm::ivec3(11, 6, 9), glm::ivec3(7, 1, 5)}) {
+        ScalarField f;
+        f.resize(GridGeometry::spanning(points, glm::vec3(-1), glm::vec3(1)));
+        for (size_t n = 0; n < f.values.size(); ++n)
+            f.values[n] = (n * 7919) % 13 == 0 ? 0.5f : ((n % 17) == 0 ? NAN : -1.0f);
+        AoCellMask mask;
+        buildCellMask(f, mask, 2);
+        const glm::ivec3 cells = glm::max(points - 1, 1);
+        EXPECT_EQ(mask.cells, cells);
+        for (int k = 0; k < cells.z; ++k)
+            for (int j = 0; j < cells.y; ++j)
+                for (int i = 0; i < cells.x; ++i) {
+                    bool positive = false;
+                    for (int c = 0; c < 8; ++c) {
+                        const glm::ivec3 q = glm::min(glm::ivec3(i + (c & 1), j + (c >> 1 & 1), k + (c >> 2)),
+                                                      points - 1);
+                        positive |= f.at(q.x, q.y, q.z) > 0.0f;
+                    }
+                    EXPECT_EQ(mask.mayBlock(i, j, k), positive) << i << " " << j << " " << k;
+                }
+    }
 }
 
 } // namespace
