@@ -14,7 +14,7 @@
 // The CPU path takes the same samples with the same arithmetic as the first implementation (kept as
 // computeAmbientOcclusionReference, AmbientOcclusionReference.h) and gives the same values, but works
 // in vectors of four samples and reads the field only in cells that can block a ray
-// (AmbientOcclusionField.h): ~3.5x faster on the default project (docs/benchmarks.md).
+// (AmbientOcclusionField.h): 3-3.5x less CPU time on the default project (docs/benchmarks.md).
 
 #include "AmbientOcclusionField.h"
 #include "Mesh.h"

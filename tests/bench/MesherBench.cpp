@@ -114,9 +114,9 @@ BENCHMARK(BM_MeshDefaultProject)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// Per-vertex AO of the default project's mesh, all cores, with its buffers kept between iterations as
-// TerrainBuilder keeps them; `Reference` is the first implementation (core/AmbientOcclusionReference.h),
-// run in the same binary so the ratio is measured in one run.
+// Per-vertex AO of the default project's mesh (threads: 0 is all cores), its buffers kept between
+// iterations as TerrainBuilder keeps them; `Reference` is the first implementation
+// (core/AmbientOcclusionReference.h), in the same binary so the ratio is measured in one run.
 template <class Compute> void aoDefaultProject(benchmark::State& state, Compute&& compute)
 {
     const Project p = Project::defaults();
@@ -135,17 +135,29 @@ void BM_AmbientOcclusionDefaultProject(benchmark::State& state)
 {
     AoWorkspace workspace;
     aoDefaultProject(state, [&](const ScalarField& f, const AoSettings& ao, Mesh& m) {
-        computeAmbientOcclusion(f, ao, m, workspace, 0);
+        computeAmbientOcclusion(f, ao, m, workspace, int(state.range(0)));
     });
 }
 void BM_AmbientOcclusionDefaultProjectReference(benchmark::State& state)
 {
-    aoDefaultProject(state, [](const ScalarField& f, const AoSettings& ao, Mesh& m) {
-        computeAmbientOcclusionReference(f, ao, m, 0);
+    aoDefaultProject(state, [&](const ScalarField& f, const AoSettings& ao, Mesh& m) {
+        computeAmbientOcclusionReference(f, ao, m, int(state.range(0)));
     });
 }
-BENCHMARK(BM_AmbientOcclusionDefaultProject)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-BENCHMARK(BM_AmbientOcclusionDefaultProjectReference)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_AmbientOcclusionDefaultProject)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
+BENCHMARK(BM_AmbientOcclusionDefaultProjectReference)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 } // namespace
 } // namespace strata::bench
