@@ -6,6 +6,8 @@ add_library(strata_core STATIC
   AmbientOcclusionReference.cpp
   DensityEvaluation.cpp
   DensityKernel.cpp
+  DensitySimdBaseline.cpp
+  DensitySimdKernel.cpp
   FileOnDisk.cpp
   JsonPath.cpp
   MarchingCubesMesher.cpp
@@ -30,3 +32,12 @@ add_library(strata_core STATIC
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(strata_core PUBLIC Qt6::Core glm::glm Threads::Threads PRIVATE strata_warnings)
 target_compile_definitions(strata_core PUBLIC GLM_FORCE_XYZW_ONLY QT_NO_KEYWORDS)
+
+# The SIMD density (DensitySimdKernel): one program built per instruction set and chosen at run time. The
+# AVX2 unit gets its flags alone, so nothing else in core assumes AVX2; 32-byte vectors in the baseline
+# unit never cross a call that is not inlined, so GCC's note on their pre-AVX passing convention is noise.
+set_source_files_properties(DensitySimdBaseline.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_sources(strata_core PRIVATE DensitySimdAvx2.cpp)
+  set_source_files_properties(DensitySimdAvx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+endif()

@@ -11,6 +11,26 @@ namespace strata {
 void evaluateDensity(const DensityKernel& density, const GridGeometry& geometry, ScalarField& out,
                      int threads, const CancelFlag* cancel)
 {
+    evaluateDensity(DensitySimdKernel(density), geometry, out, threads, cancel);
+}
+
+void evaluateDensity(const DensitySimdKernel& density, const GridGeometry& geometry, ScalarField& out,
+                     int threads, const CancelFlag* cancel)
+{
+    out.resize(geometry);
+    parallelFor(
+        size_t(geometry.points.z), threads,
+        [&](size_t k) {
+            float* slice = out.values.data() + out.index(0, 0, int(k));
+            for (int j = 0; j < geometry.points.y; ++j, slice += geometry.points.x)
+                density.row(geometry.position(0, j, int(k)), geometry.spacing.x, geometry.points.x, slice);
+        },
+        cancel);
+}
+
+void evaluateDensityScalar(const DensityKernel& density, const GridGeometry& geometry, ScalarField& out,
+                           int threads, const CancelFlag* cancel)
+{
     out.resize(geometry);
     parallelFor(
         size_t(geometry.points.z), threads,

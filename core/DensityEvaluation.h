@@ -2,14 +2,22 @@
 // Samples the density function on a grid, in parallel over z slices.
 
 #include "DensityKernel.h"
+#include "DensitySimdKernel.h"
 #include "ParallelFor.h"
 #include "ScalarField.h"
 
 namespace strata {
 
 // Reuses out's buffer when it is large enough. A cancelled evaluation leaves out incomplete.
+// Rows of eight samples at a time through the SIMD density, on the fastest target this CPU runs.
 void evaluateDensity(const DensityKernel& density, const GridGeometry& geometry, ScalarField& out,
                      int threads = 0, const CancelFlag* cancel = nullptr);
+// The same with a given SIMD kernel (a chosen target).
+void evaluateDensity(const DensitySimdKernel& density, const GridGeometry& geometry, ScalarField& out,
+                     int threads = 0, const CancelFlag* cancel = nullptr);
+// One sample at a time through the scalar kernel: the reference the SIMD path is measured against.
+void evaluateDensityScalar(const DensityKernel& density, const GridGeometry& geometry, ScalarField& out,
+                           int threads = 0, const CancelFlag* cancel = nullptr);
 
 // Closes the surface where solid rock meets the grid's bounds (the project's mesh.capBounds): every solid
 // sample (> 0) on one of the grid's six faces becomes 0, which the meshers count as empty. Marching cubes

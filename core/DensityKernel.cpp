@@ -64,6 +64,10 @@ const NoiseVolumes& DensityKernel::noise() const
 {
     return *impl_->noise;
 }
+std::shared_ptr<const NoiseVolumes> DensityKernel::sharedNoise() const
+{
+    return impl_->noise;
+}
 
 DensityUniforms makeDensityUniforms(const DensitySettings& s)
 {

@@ -20,6 +20,8 @@ public:
     float operator()(glm::vec3 p) const;
     const DensityUniforms& uniforms() const;
     const NoiseVolumes& noise() const;
+    // The same volumes, for an evaluator that outlives this kernel (DensitySimdKernel).
+    std::shared_ptr<const NoiseVolumes> sharedNoise() const;
 
 private:
     struct Impl;

@@ -5,6 +5,7 @@ add_executable(strata_core_tests
   core/AmbientOcclusionTest.cpp
   core/BuildBudgetTest.cpp
   core/DensityTest.cpp
+  core/DensitySimdTest.cpp
   core/FileOnDiskTest.cpp
   core/MarchingCubesTest.cpp
   core/MaterialTest.cpp

@@ -70,22 +70,61 @@ void registerMeshing()
     }
 }
 
-// The default project's density (cascades with its five noise octaves) on its 145 x 385 x 145 grid.
-void BM_DensityDefaultProject(benchmark::State& state)
+// The default project's density (cascades with its five noise octaves) on its 145 x 385 x 145 grid, by
+// evaluate(kernel, grid, field, threads); the field's buffer is reused between iterations.
+template <class Evaluate> void timeDefaultProjectDensity(benchmark::State& state, Evaluate evaluate)
 {
     const Project p = Project::defaults();
     const DensityKernel density(p.density);
     const GridGeometry g = GridGeometry::fromSettings(p.grid);
     ScalarField field;
-    evaluateDensity(density, g, field, int(state.range(0)));
+    evaluate(density, g, field, int(state.range(0)));
     for (auto _ : state) {
-        evaluateDensity(density, g, field, int(state.range(0)));
+        evaluate(density, g, field, int(state.range(0)));
         benchmark::DoNotOptimize(field.values.data());
     }
     state.counters["Mvoxels/s"] =
         benchmark::Counter(double(g.pointCount()) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
+
+// What the studio and `strata render` run: the SIMD density on the fastest target this CPU has.
+void BM_DensityDefaultProject(benchmark::State& state)
+{
+    timeDefaultProjectDensity(state, [](const DensityKernel& d, const GridGeometry& g, ScalarField& f, int t) {
+        evaluateDensity(d, g, f, t);
+    });
+}
 BENCHMARK(BM_DensityDefaultProject)
+    ->Arg(1)
+    ->Arg(0)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The scalar kernel, one sample a call: the path BM_DensityDefaultProject took before the SIMD density,
+// kept so one run measures the ratio.
+void BM_DensityDefaultProjectScalar(benchmark::State& state)
+{
+    timeDefaultProjectDensity(state, [](const DensityKernel& d, const GridGeometry& g, ScalarField& f, int t) {
+        evaluateDensityScalar(d, g, f, t);
+    });
+}
+BENCHMARK(BM_DensityDefaultProjectScalar)
+    ->Arg(1)
+    ->Arg(0)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The SIMD density on the build's baseline target (x86-64-v2: two SSE halves), what a CPU without AVX2
+// runs.
+void BM_DensityDefaultProjectBaselineSimd(benchmark::State& state)
+{
+    timeDefaultProjectDensity(state, [](const DensityKernel& d, const GridGeometry& g, ScalarField& f, int t) {
+        evaluateDensity(DensitySimdKernel(d, SimdTarget::Baseline), g, f, t);
+    });
+}
+BENCHMARK(BM_DensityDefaultProjectBaselineSimd)
     ->Arg(1)
     ->Arg(0)
     ->ArgName("threads")

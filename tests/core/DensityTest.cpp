@@ -90,7 +90,9 @@ TEST(Density, GridEvaluationMatchesPointEvaluation)
     const DensityKernel f(project.density);
     ScalarField grid;
     const GridGeometry g = GridGeometry::spanning({9, 17, 9}, {-1.5f, -4, -1.5f}, {1.5f, 4, 1.5f});
-    evaluateDensity(f, g, grid, 2);
+    // The scalar grid path is the point kernel, sample for sample; the SIMD path (evaluateDensity) agrees
+    // with it to a tolerance, tested in DensitySimdTest.cpp.
+    evaluateDensityScalar(f, g, grid, 2);
     for (int k = 0; k < 9; k += 4)
         for (int j = 0; j < 17; j += 5)
             for (int i = 0; i < 9; i += 3) EXPECT_EQ(grid.at(i, j, k), f(g.position(i, j, k)));
