@@ -27,6 +27,7 @@ add_library(strata_core STATIC
   StoredPath.cpp
   BuildBudget.cpp
   ScalarField.cpp
+  ProgressiveBuild.cpp
   TerrainBuilder.cpp
 )
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)

@@ -62,4 +62,10 @@ bool differsInViewStateOnly(const Project& a, const Project& b)
     return viewOfA == a;
 }
 
+bool meshInputsDiffer(const Project& a, const Project& b)
+{
+    return !(a.density == b.density) || !(a.grid == b.grid) || a.mesh.interpolation != b.mesh.interpolation ||
+           a.mesh.capBounds != b.mesh.capBounds || !(a.ao == b.ao);
+}
+
 } // namespace strata

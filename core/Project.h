@@ -44,4 +44,8 @@ bool sameViewState(const Project& a, const Project& b);
 // Whether a and b differ in view state only.
 bool differsInViewStateOnly(const Project& a, const Project& b);
 
+// Whether the terrain's mesh (its density, grid, meshing and occlusion) differs between a and b: what
+// makes a rebuild.
+bool meshInputsDiffer(const Project& a, const Project& b);
+
 } // namespace strata

@@ -2,6 +2,7 @@
 # they are given. GL through libepoxy; no Qt GUI or widget headers (it must run headless through EGL).
 add_library(strata_render STATIC
   ColourConfig.cpp
+  FrameBudget.cpp
   GpuDensity.cpp
   GpuTerrainMesher.cpp
   HeadlessGlContext.cpp

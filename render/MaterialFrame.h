@@ -1,6 +1,7 @@
 #pragma once
 // What one material-view frame shows, GL-free: the panes, their shared camera and light, the wipe.
 
+#include "FrameQuality.h"
 #include "Project.h"
 #include "ProjectSettings.h"
 
@@ -17,6 +18,7 @@ struct MaterialFrame {
     bool wipe = false;
     float wipePosition = 0.5f;
     bool labels = true;
+    FrameQuality quality; // its samples and layer cap; the caller sizes the frame by its scale
     int width = 1; // the whole image
     int height = 1;
     glm::ivec4 tile{0, 0, 0, 0}; // the part drawn (x, y, w, h, y up); the whole image when w is 0

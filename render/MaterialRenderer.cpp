@@ -149,8 +149,9 @@ void MaterialRenderer::drawPane(const MaterialFrame& f, size_t index, const glm:
     glUniform1f(p.uniform("u_skyIntensity"), f.light.skyIntensity);
     glUniform1i(p.uniform("u_technique"), int(pane.technique));
     glUniform1f(p.uniform("u_heightFactor"), pane.heightFactor);
-    glUniform1i(p.uniform("u_minLayers"), pane.minLayers);
-    glUniform1i(p.uniform("u_maxLayers"), std::max(pane.maxLayers, pane.minLayers));
+    const LayerRange layers = cappedLayers(pane.minLayers, pane.maxLayers, f.quality.layerCap);
+    glUniform1i(p.uniform("u_minLayers"), layers.minLayers);
+    glUniform1i(p.uniform("u_maxLayers"), layers.maxLayers);
     glUniform1i(p.uniform("u_clipSilhouette"), pane.shape == MaterialShape::Plane ? 1 : 0);
     glUniform2f(p.uniform("u_uvMax"), buffers.uvMax.x, buffers.uvMax.y);
     const ProjectionImages none;
@@ -201,7 +202,7 @@ std::vector<Label> MaterialRenderer::labelsOf(const MaterialFrame& f,
 void MaterialRenderer::renderScene(const MaterialFrame& f)
 {
     const glm::ivec4 tile = f.tile.z > 0 ? f.tile : glm::ivec4(0, 0, f.width, f.height);
-    target_.begin({tile.z, tile.w});
+    target_.begin({tile.z, tile.w}, f.quality.samples);
     for (auto& [key, buffers] : shapes_) buffers.used = false;
 
     const std::vector<glm::ivec4> rects = materialPaneRects(int(f.panes.size()), f.width, f.height, f.wipe);

@@ -33,9 +33,10 @@ public:
     {
         target_.setColourConfig(std::move(config));
     }
-    void present(GLuint framebuffer, const ColourSettings& colour)
+    // Into `framebuffer` at its origin; upscaled to `display` when the scene was drawn smaller.
+    void present(GLuint framebuffer, const ColourSettings& colour, glm::ivec2 display = {0, 0})
     {
-        target_.present(framebuffer, colour, false);
+        target_.present(framebuffer, colour, false, display);
     }
     const std::string& colourError() const { return target_.colourError(); }
     void readScene(uint16_t* rgbaHalf) { target_.read(rgbaHalf); }

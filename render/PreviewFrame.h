@@ -1,6 +1,7 @@
 #pragma once
 // What one terrain frame shows, GL-free (the viewport keeps one between frames).
 
+#include "FrameQuality.h"
 #include "Project.h"
 #include "ProjectSettings.h"
 
@@ -15,6 +16,7 @@ struct PreviewFrame {
     TriplanarSettings triplanar;
     MeshNormals normals = MeshNormals::Gradient;
     DebugView debug = DebugView::Shaded;
+    FrameQuality quality; // its samples and layer cap; the caller sizes the frame by its scale
     int width = 1; // the whole image
     int height = 1;
     // The part of the whole image this frame draws (x, y, width, height in pixels, y up), for renders

@@ -13,17 +13,19 @@ bool SceneTarget::initialize()
     return true;
 }
 
-void SceneTarget::begin(glm::ivec2 size)
+void SceneTarget::begin(glm::ivec2 size, int samples)
 {
-    if (size != size_ || !framebuffer_) {
+    samples = samples > 1 ? samples : 0; // 0: plain renderbuffers, no multisampling
+    if (size != size_ || samples != samples_ || !framebuffer_) {
         releaseTargets();
         size_ = size;
+        samples_ = samples;
         glGenRenderbuffers(1, &msColour_);
         glBindRenderbuffer(GL_RENDERBUFFER, msColour_);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_RGBA16F, size.x, size.y);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA16F, size.x, size.y);
         glGenRenderbuffers(1, &msDepth_);
         glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, kSamples, GL_DEPTH_COMPONENT24, size.x, size.y);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, size.x, size.y);
         glGenFramebuffers(1, &msFramebuffer_);
         glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColour_);
@@ -60,7 +62,57 @@ void SceneTarget::setColourConfig(std::shared_ptr<const ColourConfig> config)
     ocioPass_.release();
 }
 
-void SceneTarget::present(GLuint framebuffer, const ColourSettings& colour, bool raw)
+void SceneTarget::present(GLuint framebuffer, const ColourSettings& colour, bool raw, glm::ivec2 display)
+{
+    if (display.x <= 0 || display.y <= 0 || display == size_ || !texture_) {
+        transform(framebuffer, colour, raw);
+        return;
+    }
+    if (displaySize_ != size_ || !displayFramebuffer_) {
+        if (displayFramebuffer_) glDeleteFramebuffers(1, &displayFramebuffer_);
+        if (displayTexture_) glDeleteTextures(1, &displayTexture_);
+        displaySize_ = size_;
+        glGenTextures(1, &displayTexture_);
+        glBindTexture(GL_TEXTURE_2D, displayTexture_);
+        glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, size_.x, size_.y);
+        // Linear: upscale.frag's bicubic filter is made of bilinear fetches.
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glGenFramebuffers(1, &displayFramebuffer_);
+        glBindFramebuffer(GL_FRAMEBUFFER, displayFramebuffer_);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, displayTexture_, 0);
+    }
+    transform(displayFramebuffer_, colour, raw);
+    upscale(framebuffer, display);
+}
+
+void SceneTarget::upscale(GLuint framebuffer, glm::ivec2 display)
+{
+    if (!upscaleProgram_.valid() && !upscaleTried_) {
+        upscaleTried_ = true; // a shader that failed once fails again: no rebuild every frame
+        if (!upscaleProgram_.build("fullscreen.vert", "upscale.frag")) error_ = upscaleProgram_.error();
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, display.x, display.y);
+    if (!upscaleProgram_.valid()) {
+        // A visible failure, never a black image: magenta (error() says why).
+        glClearColor(0.8f, 0.0f, 0.8f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        return;
+    }
+    glUseProgram(upscaleProgram_.id());
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, displayTexture_);
+    glUniform1i(upscaleProgram_.uniform("u_image"), 0);
+    glBindVertexArray(emptyVao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+void SceneTarget::transform(GLuint framebuffer, const ColourSettings& colour, bool raw)
 {
     if (colourConfig_) {
         const std::string display = colour.display.toStdString(), view = colour.view.toStdString();
@@ -112,13 +164,18 @@ void SceneTarget::releaseTargets()
     if (msColour_) glDeleteRenderbuffers(1, &msColour_);
     if (msDepth_) glDeleteRenderbuffers(1, &msDepth_);
     if (texture_) glDeleteTextures(1, &texture_);
+    if (displayFramebuffer_) glDeleteFramebuffers(1, &displayFramebuffer_);
+    if (displayTexture_) glDeleteTextures(1, &displayTexture_);
     msFramebuffer_ = framebuffer_ = msColour_ = msDepth_ = texture_ = 0;
-    size_ = {0, 0};
+    displayFramebuffer_ = displayTexture_ = 0;
+    size_ = displaySize_ = {0, 0};
 }
 
 void SceneTarget::release()
 {
     displayProgram_.release();
+    upscaleProgram_.release();
+    upscaleTried_ = false;
     ocioPass_.release();
     releaseTargets();
     if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);

@@ -1,7 +1,9 @@
 #pragma once
-// The scene-linear HDR target every Strata renderer draws into (RGBA16F, 4x multisampled, resolved into a
-// texture), and the view transform out of it: exposure, then the OCIO display/view, or a built-in filmic
-// sRGB curve when there is no config (or it lacks the project's display/view; colourError() says why).
+// The scene-linear HDR target every Strata renderer draws into (RGBA16F, 4x multisampled by default,
+// resolved into a texture), and the view transform out of it: exposure, then the OCIO display/view, or a
+// built-in filmic sRGB curve when there is no config (or it lacks the project's display/view;
+// colourError() says why). A scene smaller than the display (the viewport's frame budget) goes through
+// the view transform at its own size, then up to the display with a bicubic filter (upscale.frag).
 
 #include "ColourConfig.h"
 #include "OcioDisplayPass.h"
@@ -19,13 +21,16 @@ class SceneTarget {
 public:
     // With a context current; false with error() set when the display shader does not build.
     bool initialize();
-    // Binds the multisampled target at `size` (reallocated when it changes), viewport and cleared.
-    void begin(glm::ivec2 size);
+    // Binds the target at `size` with `samples` per pixel (reallocated when either changes), viewport
+    // set and cleared.
+    void begin(glm::ivec2 size, int samples = kSamples);
     // Resolves the samples into the texture present() reads.
     void resolve();
     void setColourConfig(std::shared_ptr<const ColourConfig> config);
     // The last scene into `framebuffer` at its origin; `raw` passes values through (debug views).
-    void present(GLuint framebuffer, const ColourSettings& colour, bool raw);
+    // `display`: the framebuffer's size when the scene was drawn smaller (upscaled to it); zero or the
+    // scene's size: drawn 1:1.
+    void present(GLuint framebuffer, const ColourSettings& colour, bool raw, glm::ivec2 display = {0, 0});
     const std::string& colourError() const { return colourError_; }
     // The last scene's scene-linear pixels, RGBA half floats, rows bottom-up.
     void read(uint16_t* rgbaHalf);
@@ -40,15 +45,23 @@ public:
 
 private:
     void releaseTargets();
+    // The view transform of the scene into `framebuffer` at the scene's size.
+    void transform(GLuint framebuffer, const ColourSettings& colour, bool raw);
+    void upscale(GLuint framebuffer, glm::ivec2 display);
 
     ShaderProgram displayProgram_; // the built-in curve
+    ShaderProgram upscaleProgram_; // built on the first reduced frame
     std::shared_ptr<const ColourConfig> colourConfig_;
     OcioDisplayPass ocioPass_;
     std::string colourError_, error_;
     GLuint emptyVao_ = 0;
     GLuint msFramebuffer_ = 0, msColour_ = 0, msDepth_ = 0;
     GLuint framebuffer_ = 0, texture_ = 0;
-    glm::ivec2 size_{0, 0};
+    // A reduced frame after the view transform, before upscaling (RGBA8, the scene's size).
+    GLuint displayFramebuffer_ = 0, displayTexture_ = 0;
+    glm::ivec2 size_{0, 0}, displaySize_{0, 0};
+    int samples_ = kSamples;
+    bool upscaleTried_ = false;
 };
 
 } // namespace strata::render

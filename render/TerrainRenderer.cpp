@@ -50,19 +50,43 @@ bool TerrainRenderer::initialize()
         if (!program->build(vs, "error.frag")) return false; // not even the error shader: no GL worth using
     }
     if (!target_.initialize()) error_ += (error_.empty() ? "" : "\n") + target_.error();
-    glGenVertexArrays(1, &vao_);
-    glGenBuffers(1, &vertexBuffer_);
-    glGenBuffers(1, &indexBuffer_);
-    configureTerrainVertexArray(vao_);
+    create(full_);
+    create(coarse_);
     grey_ = uploadSolidTexture(3, {0.3f, 0.3f, 0.3f});
     flatNormal_ = uploadSolidTexture(3, {0.5f, 0.5f, 1.0f});
     flatHeight_ = uploadSolidTexture(1, {1.0f});
     return true;
 }
 
+void TerrainRenderer::create(MeshBuffers& b)
+{
+    glGenVertexArrays(1, &b.vao);
+    glGenBuffers(1, &b.vertices);
+    glGenBuffers(1, &b.indices);
+    configureTerrainVertexArray(b.vao);
+}
+
+void TerrainRenderer::release(MeshBuffers& b)
+{
+    if (b.vertices) glDeleteBuffers(1, &b.vertices);
+    if (b.indices) glDeleteBuffers(1, &b.indices);
+    if (b.vao) glDeleteVertexArrays(1, &b.vao);
+    b = {};
+}
+
 void TerrainRenderer::upload(const Mesh& mesh)
 {
-    if (!vao_) return;
+    upload(full_, mesh);
+}
+
+void TerrainRenderer::uploadCoarse(const Mesh& mesh)
+{
+    upload(coarse_, mesh);
+}
+
+void TerrainRenderer::upload(MeshBuffers& b, const Mesh& mesh)
+{
+    if (!b.vao) return;
     std::vector<TerrainVertex> vertices(mesh.vertexCount());
     for (size_t v = 0; v < mesh.vertexCount(); ++v) {
         TerrainVertex& o = vertices[v];
@@ -71,22 +95,28 @@ void TerrainRenderer::upload(const Mesh& mesh)
         o.ao = mesh.ao.empty() ? 1.0f : mesh.ao[v];
         o.unused = 0.0f;
     }
-    glBindBuffer(GL_ARRAY_BUFFER, vertexBuffer_);
+    glBindBuffer(GL_ARRAY_BUFFER, b.vertices);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(TerrainVertex)), vertices.data(),
                  GL_STATIC_DRAW);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    glBindVertexArray(vao_);
-    glBindVertexBuffer(0, vertexBuffer_, 0, sizeof(TerrainVertex));
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+    glBindVertexArray(b.vao);
+    glBindVertexBuffer(0, b.vertices, 0, sizeof(TerrainVertex));
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.indices);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(uint32_t)),
                  mesh.indices.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
-    indexCount_ = mesh.indices.size();
+    b.indexCount = mesh.indices.size();
+}
+
+bool TerrainRenderer::hasCoarseMesh() const
+{
+    if (gpuMesher_) return coarseGpuMesher_ && coarseGpuMesher_->stats().triangles > 0;
+    return coarse_.indexCount > 0;
 }
 
 size_t TerrainRenderer::triangleCount() const
 {
-    return gpuMesher_ ? gpuMesher_->stats().triangles : indexCount_ / 3;
+    return gpuMesher_ ? gpuMesher_->stats().triangles : full_.indexCount / 3;
 }
 
 void TerrainRenderer::setTextures(const TriplanarImages& images)
@@ -98,7 +128,7 @@ void TerrainRenderer::setTextures(const TriplanarImages& images)
 void TerrainRenderer::renderScene(const PreviewFrame& f)
 {
     const glm::ivec4 tile = f.tile.z > 0 ? f.tile : glm::ivec4(0, 0, f.width, f.height);
-    target_.begin({tile.z, tile.w});
+    target_.begin({tile.z, tile.w}, f.quality.samples);
     lastDebug_ = f.debug;
 
     // The tile's part of the whole image in NDC; the projection is scaled and shifted so it fills the tile.
@@ -143,8 +173,9 @@ void TerrainRenderer::renderScene(const PreviewFrame& f)
         glUniform1f(p.uniform("u_blendSharpness"), f.triplanar.blendSharpness);
         glUniform1i(p.uniform("u_technique"), int(f.material.technique));
         glUniform1f(p.uniform("u_heightFactor"), f.material.heightFactor);
-        glUniform1i(p.uniform("u_minLayers"), f.material.minLayers);
-        glUniform1i(p.uniform("u_maxLayers"), std::max(f.material.maxLayers, f.material.minLayers));
+        const LayerRange layers = cappedLayers(f.material.minLayers, f.material.maxLayers, f.quality.layerCap);
+        glUniform1i(p.uniform("u_minLayers"), layers.minLayers);
+        glUniform1i(p.uniform("u_maxLayers"), layers.maxLayers);
         for (int projection = 0; projection < 4; ++projection) {
             const ProjectionImages& images = images_[size_t(projection)];
             const GLuint units[3] = {textures_.idFor(images.albedo, grey_.id),
@@ -156,11 +187,13 @@ void TerrainRenderer::renderScene(const PreviewFrame& f)
             }
         }
         glActiveTexture(GL_TEXTURE0);
+        const bool coarse = f.quality.coarseMesh && hasCoarseMesh();
         if (gpuMesher_) {
-            gpuMesher_->draw();
+            (coarse ? coarseGpuMesher_ : gpuMesher_)->draw();
         } else {
-            glBindVertexArray(vao_);
-            glDrawElements(GL_TRIANGLES, GLsizei(indexCount_), GL_UNSIGNED_INT, nullptr);
+            const MeshBuffers& b = coarse ? coarse_ : full_;
+            glBindVertexArray(b.vao);
+            glDrawElements(GL_TRIANGLES, GLsizei(b.indexCount), GL_UNSIGNED_INT, nullptr);
         }
     }
     glBindVertexArray(0);
@@ -168,9 +201,9 @@ void TerrainRenderer::renderScene(const PreviewFrame& f)
     target_.resolve();
 }
 
-void TerrainRenderer::present(GLuint framebuffer, const ColourSettings& colour)
+void TerrainRenderer::present(GLuint framebuffer, const ColourSettings& colour, glm::ivec2 display)
 {
-    target_.present(framebuffer, colour, lastDebug_ != DebugView::Shaded);
+    target_.present(framebuffer, colour, lastDebug_ != DebugView::Shaded, display);
 }
 
 void TerrainRenderer::release()
@@ -181,11 +214,8 @@ void TerrainRenderer::release()
     textures_.release();
     images_ = {};
     for (GpuTexture* t : {&grey_, &flatNormal_, &flatHeight_}) releaseTexture(*t);
-    if (vertexBuffer_) glDeleteBuffers(1, &vertexBuffer_);
-    if (indexBuffer_) glDeleteBuffers(1, &indexBuffer_);
-    if (vao_) glDeleteVertexArrays(1, &vao_);
-    vao_ = vertexBuffer_ = indexBuffer_ = 0;
-    indexCount_ = 0;
+    release(full_);
+    release(coarse_);
 }
 
 } // namespace strata::render

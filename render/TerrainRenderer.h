@@ -36,6 +36,12 @@ public:
     bool initialize();
     // The CPU mesh to draw; drawn unless a GPU mesher is set.
     void upload(const Mesh& mesh);
+    // A coarse version of it (the progressive rebuild's first stage), drawn instead by frames whose
+    // quality asks for it (FrameQuality::coarseMesh); an empty mesh: none.
+    void uploadCoarse(const Mesh& mesh);
+    // The GPU path's coarse mesh: another mesher's (nullptr: none). Not owned.
+    void setCoarseGpuMesher(const GpuTerrainMesher* mesher) { coarseGpuMesher_ = mesher; }
+    bool hasCoarseMesh() const;
     // Draws the GPU mesher's current mesh instead (nullptr: the uploaded mesh again). Not owned.
     void setGpuMesher(const GpuTerrainMesher* mesher) { gpuMesher_ = mesher; }
     // The images of the four projections; uploaded once per image.
@@ -49,8 +55,9 @@ public:
         target_.setColourConfig(std::move(config));
     }
     // The view transform (exposure, then the OCIO display/view; pass-through for debug views) of the last
-    // scene into `framebuffer`, at its origin, the tile's size.
-    void present(GLuint framebuffer, const ColourSettings& colour);
+    // scene into `framebuffer`, at its origin, the tile's size; or upscaled to `display` when the scene
+    // was drawn smaller (FrameQuality::scale).
+    void present(GLuint framebuffer, const ColourSettings& colour, glm::ivec2 display = {0, 0});
     const std::string& colourError() const { return target_.colourError(); }
     // The last scene's scene-linear pixels, RGBA half floats, rows bottom-up.
     void readScene(uint16_t* rgbaHalf) { target_.read(rgbaHalf); }
@@ -68,10 +75,18 @@ private:
     ShaderProgram terrainProgram_;
     ShaderProgram backgroundProgram_;
     SceneTarget target_;
-    GLuint vao_ = 0, vertexBuffer_ = 0, indexBuffer_ = 0;
+    struct MeshBuffers {
+        GLuint vao = 0, vertices = 0, indices = 0;
+        size_t indexCount = 0;
+    };
+    void create(MeshBuffers& b);
+    void upload(MeshBuffers& b, const Mesh& mesh);
+    void release(MeshBuffers& b);
+
+    MeshBuffers full_, coarse_;
     DebugView lastDebug_ = DebugView::Shaded;
-    size_t indexCount_ = 0;
     const GpuTerrainMesher* gpuMesher_ = nullptr;
+    const GpuTerrainMesher* coarseGpuMesher_ = nullptr;
     TriplanarImages images_;
     GpuTextureCache textures_;                  // of images_
     GpuTexture grey_, flatNormal_, flatHeight_; // stand-ins for a projection with no set

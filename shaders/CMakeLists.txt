@@ -26,6 +26,7 @@ qt_add_resources(strata_shaders "shaders"
     terrain.frag
     terrain.vert
     terrain_sky.glsl
+    upscale.frag
     mc_common.glsl
     mc_coarse.comp
     mc_density.comp

@@ -43,7 +43,7 @@ if(STRATA_BUILD_BENCH)
 endif()
 
 # render's shader plumbing that needs no GL context.
-add_executable(strata_render_tests render/ShaderSourceTest.cpp)
+add_executable(strata_render_tests render/ShaderSourceTest.cpp render/FrameBudgetTest.cpp)
 target_link_libraries(strata_render_tests PRIVATE strata_render GTest::gtest GTest::gtest_main)
 gtest_discover_tests(strata_render_tests DISCOVERY_TIMEOUT 60)
 
@@ -64,9 +64,11 @@ target_link_libraries(strata_texture_tests PRIVATE strata_image PkgConfig::OIIO 
 target_compile_definitions(strata_texture_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(strata_texture_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${STRATA_GL_TEST_ENV}")
 
-# The studio's texture loader thread without a window (no display needed): cancelled when the studio exits.
-add_executable(strata_ui_tests ui/TextureLoaderTest.cpp)
-target_link_libraries(strata_ui_tests PRIVATE strata_ui PkgConfig::OIIO GTest::gtest GTest::gtest_main)
+# The studio's worker threads without a window (no display needed): the texture loader (cancelled when the
+# studio exits) and the progressive terrain rebuild.
+add_executable(strata_ui_tests ui/TextureLoaderTest.cpp ui/TerrainRebuilderTest.cpp)
+target_link_libraries(strata_ui_tests PRIVATE strata_ui PkgConfig::OIIO Qt6::Test GTest::gtest GTest::gtest_main)
+target_compile_definitions(strata_ui_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(strata_ui_tests DISCOVERY_TIMEOUT 60)
 
 # The OCIO display pass against OCIO's CPU processor, headless.

@@ -13,6 +13,7 @@
 #include "StudioShortcuts.h"
 #include "TerrainRebuilder.h"
 #include "MemoryBudgetSetting.h"
+#include "ViewportQualityMenu.h"
 #include "BuildBudget.h"
 #include "TerrainViewport.h"
 #include "TextureLoader.h"
@@ -71,13 +72,6 @@ bool isOpenableFile(const QString& path)
     const QString suffix = QFileInfo(path).suffix().toLower();
     return suffix == QLatin1String("json") || suffix == QLatin1String("png") ||
            suffix == QLatin1String("exr");
-}
-
-// What the viewport must redo when the project changes: each field belongs to one reaction.
-bool meshInputsDiffer(const Project& a, const Project& b)
-{
-    return !(a.density == b.density) || !(a.grid == b.grid) || a.mesh.interpolation != b.mesh.interpolation ||
-           a.mesh.capBounds != b.mesh.capBounds || !(a.ao == b.ao);
 }
 
 bool setNamesDiffer(const Project& a, const Project& b)
@@ -154,6 +148,18 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
                 rebuilding_->setStage(tr("ambient occlusion"));
                 viewport_->setMesh(std::move(mesh));
             });
+    connect(rebuilder_, &TerrainRebuilder::coarseReady, this,
+            [this](std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats, int stride) {
+                if (glFailure_.isEmpty())
+                    meshLabel_->setText(tr("%1  |  coarse preview (every %2 grid points), full mesh next...")
+                                            .arg(statistics(*mesh, stats))
+                                            .arg(stride));
+                triangles_ = mesh->triangleCount();
+                rebuilding_->setStage(coarseOnlyRequested_ ? tr("coarse until the drag ends") : tr("full mesh"));
+                // Shown until the full mesh is whole, and kept for the frames the frame budget reduces.
+                viewport_->setCoarseMesh(mesh);
+                viewport_->setMesh(std::move(mesh));
+            });
     connect(rebuilder_, &TerrainRebuilder::finished, this, &MainWindow::onMeshBuilt);
     auto meshRefused = [this](const QString& reason) {
         busy_->setVisible(rebuilder_->busy());
@@ -228,6 +234,15 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
     });
 
     connect(doc_, &ProjectDocument::changed, this, &MainWindow::onProjectChanged);
+    connect(doc_, &ProjectDocument::gestureChanged, this, [this](bool open) {
+        viewport_->setInteracting(open);
+        // The drag built coarse meshes only: the full one now that it is over.
+        if (!open && coarseOnlyRequested_) {
+            coarseOnlyRequested_ = false;
+            viewport_->requestTerrain(project());
+            rebuilding_->setStage(tr("full mesh"));
+        }
+    });
     connect(doc_, &ProjectDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(doc_, &ProjectDocument::pathChanged, this, &MainWindow::updateTitle);
     connect(doc_, &ProjectDocument::editRefused, this,
@@ -474,6 +489,7 @@ void MainWindow::createMenus()
     overlay->setCheckable(true);
     overlay->setChecked(true);
     connect(overlay, &QAction::toggled, overlay_, &QLabel::setVisible);
+    addViewportQualityMenu(view, viewport_);
     docksMenu_ = view->addMenu(tr("&Panels"));
     for (QDockWidget* d : findChildren<QDockWidget*>()) docksMenu_->addAction(d->toggleViewAction());
 }
@@ -905,7 +921,8 @@ void MainWindow::onProjectChanged(const Project& before, const Project& after)
         return;
     }
     if (meshInputsDiffer(before, after) || reset || meshesShown_ == 0) {
-        viewport_->requestTerrain(after);
+        coarseOnlyRequested_ = doc_->inGesture() && !reset;
+        viewport_->requestTerrain(after, coarseOnlyRequested_);
         lastMesh_.reset(); // no longer this project's terrain; the next CPU mesh is
         meshRequestedFor_ = after;
     }
@@ -1053,14 +1070,24 @@ void MainWindow::onMeshBuilt(std::shared_ptr<const Mesh> mesh, const TerrainBuil
 void MainWindow::updateOverlay()
 {
     const QLocale locale;
+    // The quality says why a moving frame looks soft: the frame budget reduced it.
+    const render::FrameQuality& q = viewport_->lastFrameQuality();
+    QString quality = tr("full quality");
+    if (!q.isFull()) {
+        quality = tr("reduced: %1 % scale, %2").arg(qRound(q.scale * 100.0f)).arg(q.samples > 1 ? tr("%1x MSAA").arg(q.samples) : tr("no MSAA"));
+        if (q.coarseMesh) quality += tr(", coarse mesh");
+    }
     overlay_->setText(
-        tr("%1 ms/frame (%2 fps)\n%3, %4 triangles\nlast rebuild %5")
+        tr("%1 ms/frame (%2 fps), %6\n%3, %4 triangles\nlast rebuild %5")
             .arg(viewport_->lastFrameMs(), 0, 'f', 0)
             .arg(viewport_->lastFrameMs() > 0 ? 1000.0 / viewport_->lastFrameMs() : 0.0, 0, 'f', 1)
             .arg(mesherName_.isEmpty() ? tr("no mesher yet") : mesherName_)
             .arg(locale.toString(qulonglong(triangles_)))
-            .arg(lastRebuild_.isEmpty() ? tr("-") : lastRebuild_));
-    overlay_->adjustSize();
+            .arg(lastRebuild_.isEmpty() ? tr("-") : lastRebuild_)
+            .arg(quality));
+    // It only grows: a label that shrinks over the GL widget uncovers part of it, and that repaint is a
+    // whole frame (seconds at full quality on llvmpipe).
+    overlay_->resize(overlay_->sizeHint().expandedTo(overlay_->size()));
     // Bottom left: the top left is where the material view labels its first pane.
     overlay_->move(8, viewport_->height() - overlay_->height() - 8);
 }

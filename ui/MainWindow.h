@@ -180,6 +180,7 @@ private:
     QLabel* noticeLabel_ = nullptr;
     QLabel* mesherLabel_ = nullptr;
     QLabel* overlay_ = nullptr;
+    bool coarseOnlyRequested_ = false; // a drag's rebuilds stop at the coarse stage until it ends
     QProgressBar* busy_ = nullptr;
     RebuildIndicator* rebuilding_ = nullptr;
     QString glFailure_;

@@ -107,11 +107,14 @@ void ProjectDocument::refuse(const QString& message)
 void ProjectDocument::beginGesture()
 {
     gesture_ = nextGesture_++;
+    Q_EMIT gestureChanged(true);
 }
 
 void ProjectDocument::endGesture()
 {
+    if (gesture_ == 0) return;
     gesture_ = 0;
+    Q_EMIT gestureChanged(false);
 }
 
 void ProjectDocument::setCamera(const CameraSettings& camera)

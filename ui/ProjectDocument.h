@@ -28,6 +28,7 @@ public:
     bool isModified() const { return !undo_.isClean() || dirtyWithoutUndo_; }
     // True while reset() announces the new project (every view must take all of it).
     bool isResetting() const { return resetting_; }
+    bool inGesture() const { return gesture_ != 0; }
 
     // Replaces the whole document (open, new, revert, restore): the history starts again, unmodified
     // unless `modified` (a recovered autosave is unsaved work).
@@ -57,6 +58,8 @@ Q_SIGNALS:
     // An edit that would break a cross-field rule was not made; the rule, by JSON path.
     void editRefused(const QString& message);
     void pathChanged(const QString& path);
+    // A gesture opened (a drag is under way: its frames and rebuilds may stay coarse) or closed.
+    void gestureChanged(bool open);
 
 private:
     friend class ProjectEditCommand;

@@ -1,5 +1,7 @@
 #include "TerrainRebuilder.h"
 
+#include "ProgressiveBuild.h"
+
 #include <QMetaObject>
 
 namespace strata::ui {
@@ -24,11 +26,12 @@ TerrainRebuilder::~TerrainRebuilder()
     worker_.join();
 }
 
-void TerrainRebuilder::request(const Project& project)
+void TerrainRebuilder::request(const Project& project, bool coarseOnly)
 {
     {
         std::lock_guard lock(mutex_);
         pending_ = project;
+        pendingCoarseOnly_ = coarseOnly;
         if (building_) cancel_ = true; // the running build is stale now
     }
     wake_.notify_one();
@@ -54,44 +57,82 @@ void TerrainRebuilder::post(bool complete, std::shared_ptr<const Mesh> mesh, con
         Qt::QueuedConnection);
 }
 
+void TerrainRebuilder::refuse(const QString& reason)
+{
+    QMetaObject::invokeMethod(
+        this, [this, reason] { Q_EMIT refused(reason); }, Qt::QueuedConnection);
+}
+
+bool TerrainRebuilder::buildCoarse(TerrainBuilder& builder, const Project& project, int stride,
+                                   TerrainBuildStats& stats)
+{
+    const Project coarse = coarseProject(project, stride);
+    auto mesh = std::make_shared<Mesh>();
+    if (!builder.buildMesh(coarse, *mesh, stats, 0, &cancel_)) return false;
+    if (!builder.buildOcclusion(coarse, *mesh, stats, 0, &cancel_)) return false;
+    QMetaObject::invokeMethod(
+        this,
+        [this, mesh = std::shared_ptr<const Mesh>(std::move(mesh)), stats, stride] {
+            Q_EMIT coarseReady(mesh, stats, stride);
+        },
+        Qt::QueuedConnection);
+    return true;
+}
+
 void TerrainRebuilder::run()
 {
-    TerrainBuilder builder; // its buffers live as long as the thread
+    // Their buffers live as long as the thread; two, so that the full stage's field is never the coarse one.
+    TerrainBuilder builder, coarseBuilder;
+    std::optional<Project> coarseMade; // the mesh inputs of the last whole coarse stage
     for (;;) {
         Project project;
+        bool coarseOnly = false;
         {
             std::unique_lock lock(mutex_);
             wake_.wait(lock, [this] { return quit_ || pending_.has_value(); });
             if (quit_) return;
             project = std::move(*pending_);
+            coarseOnly = pendingCoarseOnly_;
             pending_.reset();
             building_ = true;
             cancel_ = false;
         }
         QMetaObject::invokeMethod(
             this, [this] { Q_EMIT started(); }, Qt::QueuedConnection);
+        auto finish = [this] {
+            std::lock_guard lock(mutex_);
+            building_ = false;
+            return !quit_;
+        };
         TerrainBuildStats stats;
+        const int stride = coarseStride(project.grid);
+        if (stride > 1 && !(coarseMade && !meshInputsDiffer(*coarseMade, project))) {
+            coarseMade.reset();
+            TerrainBuildStats coarseStats;
+            const bool whole = buildCoarse(coarseBuilder, project, stride, coarseStats);
+            if (!coarseStats.error.isEmpty()) {
+                if (!finish()) return;
+                refuse(coarseStats.error);
+                continue;
+            }
+            if (whole) coarseMade = project;
+            if (!whole || coarseOnly) {
+                if (!finish()) return;
+                continue;
+            }
+        }
         auto mesh = std::make_shared<Mesh>();
         bool whole = builder.buildMesh(project, *mesh, stats, 0, &cancel_);
         if (!stats.error.isEmpty()) {
-            {
-                std::lock_guard lock(mutex_);
-                building_ = false;
-                if (quit_) return;
-            }
-            QMetaObject::invokeMethod(
-                this, [this, reason = stats.error] { Q_EMIT refused(reason); }, Qt::QueuedConnection);
+            if (!finish()) return;
+            refuse(stats.error);
             continue;
         }
         if (whole) {
             post(false, std::make_shared<const Mesh>(*mesh), stats); // a copy: AO is written next
             whole = builder.buildOcclusion(project, *mesh, stats, 0, &cancel_);
         }
-        {
-            std::lock_guard lock(mutex_);
-            building_ = false;
-            if (quit_) return;
-        }
+        if (!finish()) return;
         if (whole) post(true, std::move(mesh), stats);
     }
 }

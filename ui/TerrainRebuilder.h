@@ -1,8 +1,9 @@
 #pragma once
 // Meshes projects off the GUI thread. Requests coalesce: a new request cancels the build in progress and
-// replaces any waiting one, so dragging a slider never queues stale work. Each build reports twice: the
-// mesh as soon as it is polygonised, then again with its ambient occlusion. The viewport keeps the old
-// mesh until a new one is whole.
+// replaces any waiting one, so dragging a slider never queues stale work. A build is progressive, each
+// stage replacing the last only when whole: on a large grid first the coarse mesh (core/ProgressiveBuild.h,
+// with its occlusion), then the full mesh as soon as it is polygonised, then again with its ambient
+// occlusion. The viewport keeps the old mesh until a new one is whole.
 
 #include "Mesh.h"
 #include "Project.h"
@@ -25,12 +26,16 @@ public:
     explicit TerrainRebuilder(QObject* parent = nullptr);
     ~TerrainRebuilder() override;
 
-    void request(const Project& project);
+    // `coarseOnly`: a drag is under way; the coarse stage only, the full build follows a later request
+    // (of the same mesh inputs: the coarse stage is not made twice).
+    void request(const Project& project, bool coarseOnly = false);
     bool busy() const;
 
 Q_SIGNALS:
     // All delivered on the GUI thread.
     void started();
+    // The coarse stage: the grid at every `stride`-th point, with its occlusion.
+    void coarseReady(std::shared_ptr<const strata::Mesh> mesh, strata::TerrainBuildStats stats, int stride);
     void meshReady(std::shared_ptr<const strata::Mesh> mesh, strata::TerrainBuildStats stats);
     void finished(std::shared_ptr<const strata::Mesh> mesh, strata::TerrainBuildStats stats);
     // The build was refused (over the memory budget): why, naming the parameters. No mesh follows; the
@@ -40,10 +45,14 @@ Q_SIGNALS:
 private:
     void run();
     void post(bool complete, std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats);
+    // The coarse stage of `project`; false when cancelled or refused (`stats.error`).
+    bool buildCoarse(TerrainBuilder& builder, const Project& project, int stride, TerrainBuildStats& stats);
+    void refuse(const QString& reason);
 
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::optional<Project> pending_;
+    bool pendingCoarseOnly_ = false;
     bool building_ = false;
     bool quit_ = false;
     CancelFlag cancel_{false};

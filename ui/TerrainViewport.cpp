@@ -5,6 +5,7 @@
 #include "GlDriver.h"
 #include "GpuTerrainMesher.h"
 #include "MesherChoice.h"
+#include "ProgressiveBuild.h"
 
 #include "TerrainViewport.h"
 
@@ -36,7 +37,11 @@ TerrainViewport::TerrainViewport(QWidget* parent)
     , materials_(std::make_unique<render::MaterialRenderer>())
     , gpu_(std::make_unique<render::GpuTerrainMesher>())
     , gpuTimer_(new QTimer(this))
+    , restTimer_(new QTimer(this))
 {
+    restTimer_->setSingleShot(true);
+    restTimer_->setInterval(render::FrameBudget::kRestMs);
+    connect(restTimer_, &QTimer::timeout, this, &TerrainViewport::rested);
     gpuTimer_->setInterval(0);
     connect(gpuTimer_, &QTimer::timeout, this, &TerrainViewport::stepGpuMesher);
     // Until a project arrives, its defaults (an empty display name would be a colour error).
@@ -66,6 +71,7 @@ void TerrainViewport::releaseGl()
     renderer_->release();
     materials_->release();
     gpu_->release();
+    if (gpuCoarse_) gpuCoarse_->release();
     doneCurrent();
     glReady_ = false;
 }
@@ -79,20 +85,26 @@ void TerrainViewport::initializeGL()
         glError_ = QString::fromStdString(renderer_->error());
         Q_EMIT glFailed(glError_);
         mesherDecided_ = true; // nothing to draw with; the CPU path still reports the mesh
-        if (pendingTerrain_) Q_EMIT cpuMeshNeeded(*std::exchange(pendingTerrain_, nullptr));
+        if (pendingTerrain_) Q_EMIT cpuMeshNeeded(*std::exchange(pendingTerrain_, nullptr), false);
         return;
     }
     const std::string rendererName = render::glRendererName();
     render::MesherChoice choice = render::chooseMesher({}, rendererName);
+    render::GpuTerrainMesher::Limits limits;
     if (render::isSoftwareRenderer(rendererName)) {
         // Dispatches run on this thread there: two blocks per slice keep each at ~25 ms (docs/benchmarks.md).
-        render::GpuTerrainMesher::Limits limits;
         limits.maxBatchBlocks = 2;
         gpu_->setLimits(limits);
     }
     if (choice.kind == render::MesherKind::Gpu && !gpu_->initialize())
         choice = render::gpuUnavailable(gpu_->error());
     gpuMeshing_ = choice.kind == render::MesherKind::Gpu;
+    if (gpuMeshing_) {
+        // Without it the full mesh comes alone, as it did before the progressive rebuild.
+        gpuCoarse_ = std::make_unique<render::GpuTerrainMesher>();
+        gpuCoarse_->setLimits(limits);
+        if (!gpuCoarse_->initialize()) gpuCoarse_.reset();
+    }
     renderer_->setGpuMesher(gpuMeshing_ ? gpu_.get() : nullptr);
     mesherDecided_ = true;
     Q_EMIT mesherChosen(gpuMeshing_, QString::fromStdString(choice.reason));
@@ -105,6 +117,7 @@ void TerrainViewport::initializeGL()
     materialImagesDirty_ = true;
     glReady_ = true;
     meshDirty_ = mesh_ != nullptr;
+    coarseMeshDirty_ = coarseMesh_ != nullptr;
     if (pendingTerrain_) requestTerrain(*std::exchange(pendingTerrain_, nullptr));
     texturesDirty_ = true;
 }
@@ -122,41 +135,98 @@ void TerrainViewport::paintGL()
         renderer_->upload(mesh_ ? *mesh_ : Mesh{}); // none: draw no terrain (another project's would mislead)
         meshDirty_ = false;
     }
+    if (coarseMeshDirty_) {
+        renderer_->uploadCoarse(coarseMesh_ ? *coarseMesh_ : Mesh{});
+        coarseMeshDirty_ = false;
+    }
     if (texturesDirty_) {
         renderer_->setTextures(textures_);
         texturesDirty_ = false;
     }
+    if (mode_ == ViewMode::Materials && materialImagesDirty_) {
+        materials_->setPaneImages(materialImages_);
+        materialImagesDirty_ = false;
+    }
     QElapsedTimer timer;
     timer.start();
     const qreal dpr = devicePixelRatioF();
+    const glm::ivec2 display(int(width() * dpr), int(height() * dpr));
+    render::FrameBudget& budget = budgets_[mode_ == ViewMode::Materials ? 1 : 0];
+    render::FrameQuality quality = budget.next(moving_ || drag_ != Drag::None || interacting_);
+    // What is drawn, as the budget must learn it: the coarse mesh only where there is one.
+    quality.coarseMesh = quality.coarseMesh && mode_ == ViewMode::Terrain && renderer_->hasCoarseMesh();
+    const glm::ivec2 scene = render::sceneSize(display, quality.scale);
     std::string colourProblemText;
     if (mode_ == ViewMode::Materials) {
-        if (materialImagesDirty_) {
-            materials_->setPaneImages(materialImages_);
-            materialImagesDirty_ = false;
-        }
         render::MaterialFrame f = materialFrame_;
         f.light = frame_.light;
-        f.width = int(width() * dpr);
-        f.height = int(height() * dpr);
+        f.width = scene.x;
+        f.height = scene.y;
+        f.quality = quality;
+        f.labels = quality.scale == 1.0f; // reduced, they would come out larger and blurred: back at rest
         materials_->renderScene(f);
-        materials_->present(defaultFramebufferObject(), colour_);
+        materials_->present(defaultFramebufferObject(), colour_, display);
         colourProblemText = materials_->colourError();
     } else {
         render::PreviewFrame f = frame_;
-        f.width = int(width() * dpr);
-        f.height = int(height() * dpr);
+        f.width = scene.x;
+        f.height = scene.y;
+        f.quality = quality;
         renderer_->renderScene(f);
-        renderer_->present(defaultFramebufferObject(), colour_);
+        renderer_->present(defaultFramebufferObject(), colour_, display);
         colourProblemText = renderer_->colourError();
     }
+    // The budget needs what the frame cost with the GPU idle; issuing it is only part of that (llvmpipe
+    // and hardware drivers both defer the work).
+    glFinish();
     lastFrameMs_ = double(timer.nsecsElapsed()) / 1e6;
+    budget.record(quality, lastFrameMs_);
+    lastQuality_ = quality;
+    if (!quality.isFull()) restTimer_->start(); // the full frame follows the rest after this one
     Q_EMIT frameDrawn();
     const QString colourError = QString::fromStdString(colourProblemText);
     if (colourError != lastColourError_) {
         lastColourError_ = colourError;
         Q_EMIT colourProblem(colourError); // empty: it is solved
     }
+}
+
+void TerrainViewport::resizeGL(int, int)
+{
+    // Dragging the window's edge is movement too: the frames at each size are the budget's.
+    moving_ = true;
+    restTimer_->start();
+}
+
+void TerrainViewport::changed()
+{
+    moving_ = true;
+    restTimer_->start();
+    update();
+}
+
+void TerrainViewport::rested()
+{
+    if (drag_ != Drag::None || interacting_) return; // the release or the gesture's end starts it again
+    moving_ = false;
+    if (!lastQuality_.isFull()) update(); // the full frame, once; nothing when it is already on screen
+}
+
+void TerrainViewport::setInteracting(bool interacting)
+{
+    interacting_ = interacting;
+    if (!interacting) restTimer_->start();
+}
+
+void TerrainViewport::setFramePreference(render::FrameQualityPreference preference)
+{
+    for (render::FrameBudget& b : budgets_) b.setPreference(preference);
+    changed(); // shown at once, and the full frame after the rest as usual
+}
+
+void TerrainViewport::setFrameBudgetMs(double ms)
+{
+    for (render::FrameBudget& b : budgets_) b.setBudgetMs(ms);
 }
 
 void TerrainViewport::setShading(const Project& project)
@@ -167,86 +237,135 @@ void TerrainViewport::setShading(const Project& project)
     frame_.material = project.material;
     frame_.triplanar = project.triplanar;
     frame_.normals = project.mesh.normals;
-    update();
+    changed();
 }
 
 void TerrainViewport::setTextures(const render::TriplanarImages& images)
 {
     textures_ = images;
     texturesDirty_ = true;
-    update();
+    changed();
 }
 
-void TerrainViewport::requestTerrain(const Project& project)
+void TerrainViewport::requestTerrain(const Project& project, bool coarseOnly)
 {
     if (!mesherDecided_) {
         pendingTerrain_ = std::make_unique<Project>(project);
         return;
     }
     if (!gpuMeshing_) {
-        Q_EMIT cpuMeshNeeded(project);
+        Q_EMIT cpuMeshNeeded(project, coarseOnly);
         return;
     }
     makeCurrent();
-    const int blocks = gpu_->request(project);
+    const int stride = gpuCoarse_ ? coarseStride(project.grid) : 1;
+    int coarseBlocks = 0;
+    if (stride > 1) {
+        coarseBlocks = gpuCoarse_->request(coarseProject(project, stride));
+        gpuCoarseCurrent_ = coarseBlocks == 0 && gpuCoarse_->refusal().empty() && gpuCoarse_->stats().triangles > 0;
+    } else {
+        gpuCoarseCurrent_ = false;
+    }
+    // A drag asks for the coarse stage only, when there is one; the full request follows at its end.
+    const int blocks = coarseOnly && stride > 1 ? 0 : gpu_->request(project);
     doneCurrent();
+    if (coarseOnly && stride > 1) {
+        gpuFullCurrent_ = false;
+        drawGpuMeshes();
+        if (coarseBlocks > 0) gpuTimer_->start();
+        return;
+    }
     if (blocks < 0) {
         // This grid does not fit the driver: the CPU mesher from now on, and the status bar says why.
         gpuMeshing_ = false;
         renderer_->setGpuMesher(nullptr);
+        renderer_->setCoarseGpuMesher(nullptr);
         Q_EMIT mesherChosen(false, QString::fromStdString(render::gpuUnavailable(gpu_->error()).reason));
-        Q_EMIT cpuMeshNeeded(project);
+        Q_EMIT cpuMeshNeeded(project, coarseOnly);
         return;
     }
+    gpuFullCurrent_ = blocks == 0 && gpu_->refusal().empty();
+    drawGpuMeshes();
     if (!gpu_->refusal().empty()) Q_EMIT gpuMeshRefused(QString::fromStdString(gpu_->refusal()));
     else if (blocks == 0) Q_EMIT gpuMeshReady(gpu_->stats()); // the mesh drawn is the project's (again)
-    if (blocks > 0) {
-        Q_EMIT gpuMeshStarted();
-        gpuTimer_->start();
-    }
+    if (blocks > 0) Q_EMIT gpuMeshStarted();
+    if (blocks > 0 || coarseBlocks > 0) gpuTimer_->start();
+}
+
+void TerrainViewport::drawGpuMeshes()
+{
+    // The newest whole mesh of the last request: the full one, else its coarse stage, else the last full.
+    const bool coarseFirst = !gpuFullCurrent_ && gpuCoarseCurrent_;
+    renderer_->setGpuMesher(coarseFirst ? gpuCoarse_.get() : gpu_.get());
+    renderer_->setCoarseGpuMesher(gpuCoarseCurrent_ ? gpuCoarse_.get() : nullptr);
 }
 
 void TerrainViewport::stepGpuMesher()
 {
     makeCurrent();
+    // The coarse stage first: a slice of it, or of the full mesh, per event-loop turn.
+    if (gpuCoarse_ && gpuCoarse_->busy()) {
+        const bool coarseSwapped = gpuCoarse_->step(kGpuSliceMs);
+        const bool stillBusy = gpuCoarse_->busy() || gpu_->busy();
+        doneCurrent();
+        if (coarseSwapped) {
+            gpuCoarseCurrent_ = gpuCoarse_->refusal().empty();
+            drawGpuMeshes();
+            changed();
+        }
+        if (!stillBusy) gpuTimer_->stop();
+        return;
+    }
     const bool swapped = gpu_->step(kGpuSliceMs);
     const bool busy = gpu_->busy();
     doneCurrent();
     if (!busy) gpuTimer_->stop();
+    if (swapped) {
+        gpuFullCurrent_ = true;
+        drawGpuMeshes();
+    }
     if (!busy && !swapped && !gpu_->refusal().empty())
         Q_EMIT gpuMeshRefused(QString::fromStdString(gpu_->refusal()));
     if (swapped) {
-        update();
+        changed();
         Q_EMIT gpuMeshReady(gpu_->stats());
     }
 }
 
 void TerrainViewport::setMesh(std::shared_ptr<const Mesh> mesh)
 {
+    if (!mesh && coarseMesh_) setCoarseMesh(nullptr);
     mesh_ = std::move(mesh);
     meshDirty_ = true;
-    update();
+    changed();
+}
+
+void TerrainViewport::setCoarseMesh(std::shared_ptr<const Mesh> mesh)
+{
+    coarseMesh_ = std::move(mesh);
+    coarseMeshDirty_ = true;
+    if (lastQuality_.coarseMesh) changed(); // it is what the last frame drew
 }
 
 void TerrainViewport::setCamera(const CameraSettings& camera)
 {
     if (frame_.camera == camera) return;
     frame_.camera = camera;
-    update();
+    changed();
 }
 
 void TerrainViewport::setLight(const LightSettings& light)
 {
     if (frame_.light == light) return;
     frame_.light = light;
-    update();
+    changed();
 }
 
 void TerrainViewport::setColour(const ColourSettings& colour)
 {
     if (colour_ == colour) return;
     colour_ = colour;
-    update();
+    changed();
 }
 
 void TerrainViewport::setColourConfig(std::shared_ptr<const render::ColourConfig> config)
@@ -258,21 +377,21 @@ void TerrainViewport::setColourConfig(std::shared_ptr<const render::ColourConfig
         materials_->setColourConfig(colourConfig_);
         doneCurrent();
     }
-    update();
+    changed();
 }
 
 void TerrainViewport::setDebugView(DebugView view)
 {
     if (frame_.debug == view) return;
     frame_.debug = view;
-    update();
+    changed();
 }
 
 void TerrainViewport::setViewMode(ViewMode mode)
 {
     if (mode_ == mode) return;
     mode_ = mode;
-    update();
+    changed();
 }
 
 void TerrainViewport::setMaterials(const MaterialViewSettings& m)
@@ -284,14 +403,14 @@ void TerrainViewport::setMaterials(const MaterialViewSettings& m)
     materialFrame_.camera = m.camera;
     materialFrame_.wipe = m.wipe && m.panes.size() >= 2;
     materialFrame_.wipePosition = m.wipePosition;
-    update();
+    changed();
 }
 
 void TerrainViewport::setMaterialImages(const std::vector<render::ProjectionImages>& images)
 {
     materialImages_ = images;
     materialImagesDirty_ = true;
-    update();
+    changed();
 }
 
 void TerrainViewport::setFallbackBounds(glm::vec3 lo, glm::vec3 hi)
@@ -333,7 +452,7 @@ CameraSettings& TerrainViewport::activeCamera()
 void TerrainViewport::changeCamera(const CameraSettings& c)
 {
     activeCamera() = c;
-    update();
+    changed();
     if (mode_ == ViewMode::Materials)
         Q_EMIT materialCameraChanged(c);
     else
@@ -385,7 +504,7 @@ void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
     if (drag_ == Drag::Wipe) {
         materialFrame_.wipePosition =
             std::clamp(float(e->position().x()) / float(std::max(width(), 1)), 0.0f, 1.0f);
-        update();
+        changed();
         Q_EMIT wipeMoved(materialFrame_.wipePosition);
         return;
     }
@@ -396,7 +515,7 @@ void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
             std::remainder(frame_.light.azimuth + float(d.x()) * kOrbitDegreesPerPixel, 360.0f);
         frame_.light.elevation =
             std::clamp(frame_.light.elevation - float(d.y()) * kOrbitDegreesPerPixel, -10.0f, 90.0f);
-        update();
+        changed();
         Q_EMIT lightChanged(frame_.light);
         return;
     }
@@ -414,6 +533,7 @@ void TerrainViewport::mouseReleaseEvent(QMouseEvent*)
 {
     if (drag_ == Drag::Light || drag_ == Drag::Wipe) Q_EMIT dragFinished();
     drag_ = Drag::None;
+    restTimer_->start();
 }
 
 void TerrainViewport::wheelEvent(QWheelEvent* e)

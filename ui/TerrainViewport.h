@@ -3,7 +3,12 @@
 // Blender-style (drag: orbit, shift-drag or middle-drag: pan, wheel: zoom; the window binds F to
 // frameAll()). Right-drag or ctrl-drag sweeps the sun in either view; in an A/B wipe, dragging the split
 // line moves it.
+// Frames keep to a frame budget (render/FrameBudget.h): while something moves (a drag, the wheel, an edit,
+// a dock's gesture held open) they are drawn at a reduced scale, without MSAA and with fewer parallax
+// layers when full frames do not fit the budget; kRestMs after the last change the full frame follows,
+// once.
 
+#include "FrameBudget.h"
 #include "GpuMeshStats.h"
 #include "MaterialFrame.h"
 #include "Mesh.h"
@@ -36,12 +41,22 @@ public:
 
     // The project's terrain: made here by the GPU mesher when the viewport uses it (cpuMeshNeeded
     // otherwise, and setMesh() with the result). Before GL is up the request waits for the choice.
-    void requestTerrain(const Project& project);
-    // A CPU mesh to draw (the CPU mesher's path).
+    // `coarseOnly`: a drag is under way (the CPU mesher's coarse stage is enough until it ends).
+    void requestTerrain(const Project& project, bool coarseOnly = false);
+    // A CPU mesh to draw (the CPU mesher's path); nullptr: none, and no coarse mesh either.
     void setMesh(std::shared_ptr<const Mesh> mesh);
+    // The coarse mesh of the same terrain (the progressive rebuild's first stage), for frames the frame
+    // budget reduces to it.
+    void setCoarseMesh(std::shared_ptr<const Mesh> mesh);
     // The CPU mesh drawn (nullptr before the first, or while the GPU mesher draws).
     const std::shared_ptr<const Mesh>& mesh() const { return mesh_; }
     bool usesGpuMesher() const { return gpuMeshing_; }
+    // Whether the terrain drawn at full quality is the progressive rebuild's coarse stage (the full mesh
+    // of the last request is not whole yet).
+    bool showsCoarseStage() const
+    {
+        return gpuMeshing_ ? !gpuFullCurrent_ && gpuCoarseCurrent_ : mesh_ && mesh_ == coarseMesh_;
+    }
     void setCamera(const CameraSettings& camera);
     const CameraSettings& camera() const { return frame_.camera; }
     void setLight(const LightSettings& light);
@@ -70,8 +85,17 @@ public:
     enum class Navigation { Blender, Maya };
     void setNavigation(Navigation n) { navigation_ = n; }
     Navigation navigation() const { return navigation_; }
-    // The last frame's time on the CPU side (scene + present), milliseconds.
+    // The last frame's time (scene + present, the GPU idle at its end), milliseconds.
     double lastFrameMs() const { return lastFrameMs_; }
+    // The quality the last frame was drawn at.
+    const render::FrameQuality& lastFrameQuality() const { return lastQuality_; }
+    // Auto (the default), always full or always fast; and the budget of a moving frame, milliseconds.
+    void setFramePreference(render::FrameQualityPreference preference);
+    render::FrameQualityPreference framePreference() const { return budgets_[0].preference(); }
+    void setFrameBudgetMs(double ms);
+    double frameBudgetMs() const { return budgets_[0].budgetMs(); }
+    // A gesture elsewhere (a dock's slider or pillar drag) is open: frames stay fast until it closes.
+    void setInteracting(bool interacting);
 
     // Empty while GL works; the reason otherwise (version too old, shader failure).
     const QString& glError() const { return glError_; }
@@ -80,7 +104,7 @@ Q_SIGNALS:
     // Which mesher makes the terrain, and why (once GL is up).
     void mesherChosen(bool gpu, const QString& reason);
     // The CPU mesher must make this project's terrain.
-    void cpuMeshNeeded(const strata::Project& project);
+    void cpuMeshNeeded(const strata::Project& project, bool coarseOnly);
     // The GPU mesher refused or stopped a build for the memory budget (core/BuildBudget.h); the mesh
     // drawn stays the last whole one.
     void gpuMeshRefused(const QString& reason);
@@ -103,6 +127,7 @@ Q_SIGNALS:
 protected:
     void initializeGL() override;
     void paintGL() override;
+    void resizeGL(int w, int h) override;
     void mousePressEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
@@ -110,6 +135,9 @@ protected:
 
 private:
     void releaseGl();
+    // Something on screen changed: draw it, within the frame budget until things rest.
+    void changed();
+    void rested();
     void stepGpuMesher();
     void changeCamera(const CameraSettings& c);
     // The drawn view's camera: the terrain's or the material view's.
@@ -125,12 +153,20 @@ private:
     std::vector<render::ProjectionImages> materialImages_;
     bool materialImagesDirty_ = false;
     std::unique_ptr<render::GpuTerrainMesher> gpu_;
+    // The GPU path's coarse stage (core/ProgressiveBuild.h): built before gpu_'s request, drawn until gpu_
+    // swaps in the full mesh, and for frames the budget reduces to it. Null when it could not start.
+    std::unique_ptr<render::GpuTerrainMesher> gpuCoarse_;
+    bool gpuFullCurrent_ = true;   // gpu_'s drawn mesh is the last request's
+    bool gpuCoarseCurrent_ = false; // gpuCoarse_'s drawn mesh is the last request's
+    void drawGpuMeshes();
     QTimer* gpuTimer_ = nullptr;
     bool mesherDecided_ = false;
     bool gpuMeshing_ = false;
     std::unique_ptr<Project> pendingTerrain_; // requested before GL was up
     std::shared_ptr<const Mesh> mesh_;
     bool meshDirty_ = false;
+    std::shared_ptr<const Mesh> coarseMesh_;
+    bool coarseMeshDirty_ = false;
     bool glReady_ = false;
     QString glError_;
     QString lastColourError_;
@@ -144,6 +180,11 @@ private:
     Drag drag_ = Drag::None;
     Navigation navigation_ = Navigation::Blender;
     double lastFrameMs_ = 0;
+    render::FrameBudget budgets_[2]; // the terrain view's and the material view's: their costs differ
+    render::FrameQuality lastQuality_;
+    QTimer* restTimer_ = nullptr;
+    bool moving_ = false;      // changed within the rest time
+    bool interacting_ = false; // a dock's gesture is open
 };
 
 } // namespace strata::ui

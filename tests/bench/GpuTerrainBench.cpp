@@ -3,14 +3,19 @@
 // back; frames end with glFinish), so wall time is GPU time plus submission.
 
 #include "BenchGl.h"
+#include "ColourConfig.h"
+#include "FrameBudget.h"
 #include "GpuTerrainMesher.h"
 #include "OffscreenRender.h"
+#include "ProgressiveBuild.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
 #include "TerrainRenderer.h"
+#include "TriplanarImages.h"
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <memory>
 
@@ -101,22 +106,159 @@ void GpuOneBlockRebuild(benchmark::State& state)
 }
 BENCHMARK(GpuOneBlockRebuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// A frame of the default view (scene, 4x MSAA resolve, OCIO display pass) at the argument's size.
+// The default view as the studio draws it on llvmpipe: the CPU mesher's mesh with its occlusion, and the
+// progressive rebuild's coarse mesh for frames the budget reduces to it; the project's textures, the
+// bundled OCIO config.
+struct DefaultView {
+    Project project = defaultProject();
+    render::TerrainRenderer renderer;
+    render::TextureCache cache{render::ColourConfig::bundled()};
+
+    bool ready(benchmark::State& state)
+    {
+        context();
+        TerrainBuilder builder;
+        Mesh full, coarse;
+        builder.build(project, full);
+        builder.build(coarseProject(project, coarseStride(project.grid)), coarse);
+        QStringList warnings;
+        const render::TriplanarImages images = render::loadTriplanarImages(project, cache, warnings);
+        if (!renderer.initialize() || !warnings.isEmpty()) {
+            state.SkipWithError("terrain renderer or textures unavailable");
+            return false;
+        }
+        renderer.upload(full);
+        renderer.uploadCoarse(coarse);
+        renderer.setTextures(images);
+        renderer.setColourConfig(render::ColourConfig::bundled());
+        return true;
+    }
+    ~DefaultView() { renderer.release(); }
+};
+
+// The resting frame of the default view (scene, 4x MSAA resolve, OCIO display pass) at the argument's size.
 void TerrainFrame(benchmark::State& state)
 {
-    const Project p = defaultProject();
-    render::GpuTerrainMesher gpu;
-    if (!readyMesher(gpu, p, state)) return;
-    render::TerrainRenderer renderer;
-    renderer.initialize();
-    renderer.setGpuMesher(&gpu);
-    renderer.setColourConfig(render::ColourConfig::bundled());
+    DefaultView v;
+    if (!v.ready(state)) return;
     const int w = int(state.range(0)), h = int(state.range(1));
-    bench::timeFrames(state, renderer, render::terrainFrame(p, w, h), p.colour);
-    renderer.release();
-    gpu.release();
+    bench::timeFrames(state, v.renderer, render::terrainFrame(v.project, w, h), v.project.colour);
 }
 BENCHMARK(TerrainFrame)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Frames as the viewport draws them under its frame budget (default budget, Auto) at a display size, each
+// frame's cost fed back as the viewport does.
+struct BudgetedFrames {
+    DefaultView& v;
+    glm::ivec2 display;
+    bench::DisplayTarget target{display.x, display.y, GL_RGBA8};
+    render::FrameBudget budget;
+    render::PreviewFrame f = render::terrainFrame(v.project, display.x, display.y);
+
+    void draw(bool moving)
+    {
+        const render::FrameQuality q = budget.next(moving);
+        const glm::ivec2 scene = render::sceneSize(display, q.scale);
+        f.width = scene.x;
+        f.height = scene.y;
+        f.quality = q;
+        const auto start = std::chrono::steady_clock::now();
+        v.renderer.renderScene(f);
+        v.renderer.present(target.framebuffer, v.project.colour, display);
+        glFinish();
+        budget.record(q, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    // The resting frame the studio draws first, then moving frames until the budget has converged.
+    void converge()
+    {
+        draw(false);
+        for (int i = 0; i < 8; ++i) draw(true);
+    }
+};
+
+// The studio's moving-camera frame at the argument's display size, the camera orbiting a degree a frame;
+// the budget converges before the timing.
+void NavigationFrame(benchmark::State& state)
+{
+    DefaultView v;
+    if (!v.ready(state)) return;
+    BudgetedFrames frames{v, {int(state.range(0)), int(state.range(1))}};
+    frames.converge();
+    for (auto _ : state) {
+        frames.f.camera.yaw += 1.0f;
+        frames.draw(true);
+    }
+    state.counters["scale"] = double(frames.f.quality.scale);
+    state.counters["coarse"] = frames.f.quality.coarseMesh ? 1.0 : 0.0;
+    state.counters["fullFrameMs"] = frames.budget.fullFrameMs();
+}
+BENCHMARK(NavigationFrame)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A density edit (a seed change) on the default project to the viewport, on llvmpipe's path: the stages the
+// studio's TerrainRebuilder runs in order on its thread (the coarse mesh with its occlusion, then the full
+// mesh, then its occlusion; each builder keeps its buffers between edits, as the thread does), each stage
+// uploaded and drawn as the viewport draws it while something changes (the frame budget's quality, the
+// budget converged beforehand). EditToPreview ends with the coarse stage's frame, EditToFull with the frame
+// of the full mesh with its occlusion. The full-quality frame at rest follows 200 ms later (TerrainFrame).
+struct EditToViewport {
+    DefaultView v;
+    TerrainBuilder coarseBuilder, fullBuilder;
+    Mesh coarse, full;
+    std::unique_ptr<BudgetedFrames> frames;
+
+    bool ready(benchmark::State& state)
+    {
+        if (!v.ready(state)) return false;
+        frames.reset(new BudgetedFrames{v, {1280, 720}});
+        frames->converge();
+        return true;
+    }
+    void coarseStage()
+    {
+        const Project c = coarseProject(v.project, coarseStride(v.project.grid));
+        TerrainBuildStats stats;
+        coarseBuilder.buildMesh(c, coarse, stats);
+        coarseBuilder.buildOcclusion(c, coarse, stats);
+        v.renderer.upload(coarse); // drawn until the full mesh is whole
+        v.renderer.uploadCoarse(coarse);
+        frames->draw(true);
+    }
+    void fullStages()
+    {
+        TerrainBuildStats stats;
+        fullBuilder.buildMesh(v.project, full, stats);
+        v.renderer.upload(full);
+        frames->draw(true);
+        fullBuilder.buildOcclusion(v.project, full, stats);
+        v.renderer.upload(full);
+        frames->draw(true);
+    }
+};
+
+void EditToPreview(benchmark::State& state)
+{
+    EditToViewport e;
+    if (!e.ready(state)) return;
+    for (auto _ : state) {
+        e.v.project.density.seed = e.v.project.density.seed % 1000 + 1;
+        e.coarseStage();
+    }
+    state.counters["triangles"] = double(e.coarse.triangleCount());
+}
+BENCHMARK(EditToPreview)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void EditToFull(benchmark::State& state)
+{
+    EditToViewport e;
+    if (!e.ready(state)) return;
+    for (auto _ : state) {
+        e.v.project.density.seed = e.v.project.density.seed % 1000 + 1;
+        e.coarseStage();
+        e.fullStages();
+    }
+    state.counters["triangles"] = double(e.full.triangleCount());
+}
+BENCHMARK(EditToFull)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 } // namespace
 } // namespace strata

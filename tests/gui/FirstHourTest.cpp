@@ -18,6 +18,8 @@
 #include "TextureSlotWidget.h"
 #include "TexturesDock.h"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QComboBox>
 #include <QFile>
@@ -35,6 +37,7 @@
 #include <QScopeGuard>
 #include <QElapsedTimer>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <QtTest>
 
 using strata::ui::MainWindow;
@@ -43,6 +46,17 @@ namespace {
 
 const QString kBundled = QStringLiteral(":/projects/cascades.strata.json");
 const QString kSphere = QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json");
+
+// Until the viewport draws nothing for a second (its full frame after the last change is drawn); false
+// when it never rests (a redraw loop).
+bool waitForRest(strata::ui::TerrainViewport* viewport)
+{
+    for (int tries = 0; tries < 30; ++tries) {
+        QSignalSpy frames(viewport, &strata::ui::TerrainViewport::frameDrawn);
+        if (!frames.wait(1000)) return viewport->lastFrameQuality().isFull();
+    }
+    return false;
+}
 
 // Every texture path of the project names a file that is there (bundled or on disk).
 QString missingTextures(const strata::Project& p)
@@ -258,7 +272,8 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 60000);
         QTRY_VERIFY(w.rebuildIndicator()->isHidden());
         QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000); // its upload is a frame too
-        QTest::qWait(300);
+        // Its upload is drawn within the frame budget, then in full at rest.
+        QVERIFY(waitForRest(w.viewport()));
         {
             // At rest nothing is drawn again: no redraw loop (the overlay's text must not cause frames).
             QSignalSpy idle(w.viewport(), &strata::ui::TerrainViewport::frameDrawn);
@@ -398,16 +413,114 @@ private Q_SLOTS:
         w.document()->endGesture();
         QTRY_VERIFY_WITH_TIMEOUT(w.meshesShown() > shown && w.rebuildIndicator()->isHidden(), 60000);
         probe.stop();
-        qInfo("longest event-loop stall during the drag and its rebuilds: %lld ms (viewport %dx%d, last frame %.0f ms)",
+        qInfo("longest event-loop stall during the drag and its rebuilds: %lld ms (viewport %dx%d, last frame "
+              "%.0f ms)",
               longest, w.viewport()->width(), w.viewport()->height(), w.viewport()->lastFrameMs());
-        // A frame budget (issue 12's default, 100 ms) with room for a loaded CI machine. Not met yet: each
-        // stall is one or two frames (a mesh, then the same mesh with its occlusion), and a frame of even
-        // this small viewport takes 250-500 ms on llvmpipe while the rebuild holds both cores. The frame
-        // budget of issue 12 (reduced resolution while something moves) is what brings it under; then this
-        // expected failure passes and must go.
-        if (w.viewport()->lastFrameMs() > 100.0) // only frames over the budget are excused
-            QEXPECT_FAIL("", "issue 12: frames on llvmpipe exceed the frame budget during rebuilds", Continue);
+        // The frame budget (100 ms by default) with room for a loaded CI machine: frames while the drag
+        // rebuilds are reduced to the budget (issue 12). Not measured here: the one full frame that follows
+        // at rest, which is drawn on this thread whole (150-300 ms for this viewport on an idle llvmpipe).
         QVERIFY2(longest < 400, qPrintable(QStringLiteral("the GUI thread was blocked for %1 ms").arg(longest)));
+    }
+
+    // The frame budget (issue 12): while the camera is dragged, frames are drawn at a reduced quality (as
+    // the renderer reports it); after the rest time one full frame follows, and then nothing more.
+    void aCameraDragIsDrawnReducedAndTheFullFrameFollowsAtRest()
+    {
+        MainWindow w;
+        w.resize(900, 600);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(kBundled));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000);
+        auto* viewport = w.viewport();
+        auto action = [&w](const char* name) { return w.findChild<QAction*>(QLatin1String(name)); };
+        // The smallest budget: a full frame of this project fits it on no software renderer.
+        viewport->setFrameBudgetMs(strata::render::FrameBudget::kMinBudgetMs);
+        QTRY_VERIFY_WITH_TIMEOUT(viewport->lastFrameQuality().isFull(), 10000);
+        QCOMPARE(viewport->framePreference(), strata::render::FrameQualityPreference::Auto);
+
+        QList<strata::render::FrameQuality> during;
+        auto record = connect(viewport, &strata::ui::TerrainViewport::frameDrawn, this,
+                              [&] { during << viewport->lastFrameQuality(); });
+        const QPoint centre = viewport->rect().center();
+        QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, centre);
+        for (int step = 1; step <= 12; ++step) {
+            // QTest::mouseMove carries no buttons: the drag's moves are sent as the window system would.
+            const QPointF at = centre + QPointF(12.0 * step, 0.0);
+            QMouseEvent move(QEvent::MouseMove, at, viewport->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                             Qt::NoModifier);
+            QCoreApplication::sendEvent(viewport, &move);
+            QTest::qWait(60);
+            // Holding still inside a drag is still the drag: no full frame (it would stall the next move).
+            if (step == 6) QTest::qWait(3 * strata::render::FrameBudget::kRestMs);
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(!during.isEmpty(), 10000);
+        QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, centre + QPoint(144, 0));
+        disconnect(record);
+        for (const auto& q : during) {
+            QVERIFY2(!q.isFull(), "a frame of the drag was drawn at full quality");
+            QCOMPARE(q.samples, 1);
+            QVERIFY(q.scale >= strata::render::FrameBudget::kMinScale && q.scale <= 1.0f);
+        }
+        QVERIFY(std::any_of(during.begin(), during.end(), [](const auto& q) { return q.scale < 1.0f; }));
+        QVERIFY2(w.findChild<QLabel*>(QStringLiteral("viewportOverlay"))->text().contains(QLatin1String("reduced")),
+                 "the overlay says the frame is reduced");
+
+        // At rest: the full frame, once (the drag's last move may still be drawn before it).
+        QList<strata::render::FrameQuality> after;
+        connect(viewport, &strata::ui::TerrainViewport::frameDrawn, this,
+                [&] { after << viewport->lastFrameQuality(); });
+        QTRY_VERIFY_WITH_TIMEOUT(!after.isEmpty() && after.back().isFull(), 10000);
+        QTest::qWait(4 * strata::render::FrameBudget::kRestMs);
+        QCOMPARE(std::count_if(after.begin(), after.end(), [](const auto& q) { return q.isFull(); }), 1);
+        QVERIFY(after.back().isFull());
+        QVERIFY(w.findChild<QLabel*>(QStringLiteral("viewportOverlay"))->text().contains(QLatin1String("full quality")));
+
+        // Always Full: a drag is drawn at full quality.
+        action("actionQualityFull")->trigger();
+        QCOMPARE(viewport->framePreference(), strata::render::FrameQualityPreference::AlwaysFull);
+        QTRY_VERIFY_WITH_TIMEOUT(viewport->lastFrameQuality().isFull(), 10000);
+        QWheelEvent wheel(QPointF(centre), viewport->mapToGlobal(QPointF(centre)), QPoint(), QPoint(0, 120),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QCoreApplication::sendEvent(viewport, &wheel);
+        QSignalSpy zoomed(viewport, &strata::ui::TerrainViewport::frameDrawn);
+        QVERIFY(zoomed.wait(10000));
+        QVERIFY(viewport->lastFrameQuality().isFull());
+        action("actionQualityAuto")->trigger();
+    }
+
+    // The progressive rebuild in the window, with either mesher: a density edit of the default project is
+    // drawn first from the coarse stage, then from the full mesh.
+    void aDensityEditIsDrawnCoarseFirstThenFull_data()
+    {
+        QTest::addColumn<QByteArray>("mesher");
+        QTest::newRow("cpu") << QByteArray("cpu");
+        QTest::newRow("gpu") << QByteArray("gpu");
+    }
+    void aDensityEditIsDrawnCoarseFirstThenFull()
+    {
+        QFETCH(QByteArray, mesher);
+        qputenv("STRATA_MESHER", mesher);
+        const auto restore = qScopeGuard([] { qunsetenv("STRATA_MESHER"); });
+        MainWindow w;
+        w.resize(700, 500);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openProject(kBundled));
+        auto* viewport = w.viewport();
+        QTRY_VERIFY_WITH_TIMEOUT(viewport->usesGpuMesher() == (mesher == "gpu") && w.rebuildIndicator()->isHidden() &&
+                                     !viewport->showsCoarseStage() && w.meshesShown() > 0,
+                                 120000);
+        QList<bool> coarseAtFrames;
+        connect(viewport, &strata::ui::TerrainViewport::frameDrawn, this,
+                [&] { coarseAtFrames << viewport->showsCoarseStage(); });
+        w.document()->edit(QStringLiteral("seed"), [](strata::Project& p) { p.density.seed = 5; });
+        QTRY_VERIFY_WITH_TIMEOUT(coarseAtFrames.contains(true), 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(!coarseAtFrames.isEmpty() && !coarseAtFrames.back() && w.rebuildIndicator()->isHidden(),
+                                 120000);
+        const qsizetype firstCoarse = coarseAtFrames.indexOf(true);
+        QCOMPARE(coarseAtFrames.indexOf(false, firstCoarse), coarseAtFrames.lastIndexOf(true) + 1);
     }
 
     // Scrolling a dock with the wheel over an unfocused combo scrolls the dock, never the combo.
