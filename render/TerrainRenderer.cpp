@@ -114,6 +114,12 @@ bool TerrainRenderer::hasCoarseMesh() const
     return coarse_.indexCount > 0;
 }
 
+size_t TerrainRenderer::triangleCount(const FrameQuality& quality) const
+{
+    if (!quality.coarseMesh || !hasCoarseMesh()) return triangleCount();
+    return gpuMesher_ ? coarseGpuMesher_->stats().triangles : coarse_.indexCount / 3;
+}
+
 size_t TerrainRenderer::triangleCount() const
 {
     return gpuMesher_ ? gpuMesher_->stats().triangles : full_.indexCount / 3;

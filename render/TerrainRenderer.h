@@ -66,6 +66,8 @@ public:
 
     const std::string& error() const { return error_; }
     size_t triangleCount() const;
+    // What a frame at `quality` draws: the coarse mesh's triangles when it draws that one.
+    size_t triangleCount(const FrameQuality& quality) const;
     glm::ivec2 sceneSize() const { return target_.size(); }
 
     static constexpr int kRequiredMajor = 4;

@@ -1082,7 +1082,7 @@ void MainWindow::updateOverlay()
             .arg(viewport_->lastFrameMs(), 0, 'f', 0)
             .arg(viewport_->lastFrameMs() > 0 ? 1000.0 / viewport_->lastFrameMs() : 0.0, 0, 'f', 1)
             .arg(mesherName_.isEmpty() ? tr("no mesher yet") : mesherName_)
-            .arg(locale.toString(qulonglong(triangles_)))
+            .arg(locale.toString(qulonglong(q.coarseMesh ? viewport_->lastFrameTriangles() : triangles_)))
             .arg(lastRebuild_.isEmpty() ? tr("-") : lastRebuild_)
             .arg(quality));
     // It only grows: a label that shrinks over the GL widget uncovers part of it, and that repaint is a

@@ -182,6 +182,7 @@ void TerrainViewport::paintGL()
     lastFrameMs_ = double(timer.nsecsElapsed()) / 1e6;
     budget.record(quality, lastFrameMs_);
     lastQuality_ = quality;
+    lastTriangles_ = renderer_->triangleCount(quality);
     if (!quality.isFull()) restTimer_->start(); // the full frame follows the rest after this one
     Q_EMIT frameDrawn();
     const QString colourError = QString::fromStdString(colourProblemText);

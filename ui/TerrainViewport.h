@@ -89,6 +89,8 @@ public:
     double lastFrameMs() const { return lastFrameMs_; }
     // The quality the last frame was drawn at.
     const render::FrameQuality& lastFrameQuality() const { return lastQuality_; }
+    // The triangles the last terrain frame drew (the coarse mesh's in a frame reduced to it).
+    size_t lastFrameTriangles() const { return lastTriangles_; }
     // Auto (the default), always full or always fast; and the budget of a moving frame, milliseconds.
     void setFramePreference(render::FrameQualityPreference preference);
     render::FrameQualityPreference framePreference() const { return budgets_[0].preference(); }
@@ -182,6 +184,7 @@ private:
     double lastFrameMs_ = 0;
     render::FrameBudget budgets_[2]; // the terrain view's and the material view's: their costs differ
     render::FrameQuality lastQuality_;
+    size_t lastTriangles_ = 0;
     QTimer* restTimer_ = nullptr;
     bool moving_ = false;      // changed within the rest time
     bool interacting_ = false; // a dock's gesture is open
