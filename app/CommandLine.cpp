@@ -7,11 +7,13 @@
 #include "HeadlessGlContext.h"
 #include "ImageFile.h"
 #include "MaterialPresets.h"
+#include "MeshInBackground.h"
 #include "MeshExport.h"
 #include "MesherChoice.h"
 #include "RegularFile.h"
 #include "OffscreenRender.h"
 #include "ParamReference.h"
+#include "PhaseTimer.h"
 #include "ProjectFile.h"
 #include "TerrainBuilder.h"
 #include "TextureCache.h"
@@ -22,6 +24,8 @@
 #include <QTextStream>
 
 #include <cstdio>
+#include <future>
+#include <memory>
 
 namespace strata::app {
 namespace {
@@ -53,6 +57,7 @@ struct Options {
     QString materialsPreset; // a one-click material layout applied before rendering
     int bitDepth = 0;
     QString mesher; // empty: $STRATA_MESHER or auto
+    bool verbose = false; // render: the time of each phase on stderr
 };
 
 int usage(const QString& message)
@@ -142,6 +147,8 @@ std::optional<Options> parse(const QStringList& args, int& exitCode)
             setBuildBudgetBytes(*bytes);
         } else if (a == QLatin1String("--no-ao")) {
             o.ambientOcclusion = false;
+        } else if (a == QLatin1String("--verbose") || a == QLatin1String("-v")) {
+            o.verbose = true;
         } else if (a.startsWith(QLatin1Char('-')) && a.size() > 1) {
             exitCode = usage(QStringLiteral("%1: unknown option '%2'").arg(o.command, a));
             return std::nullopt;
@@ -270,23 +277,64 @@ int writeRendered(const Options& o, const Project& p, const render::RenderedImag
     return 0;
 }
 
-int renderMaterials(const Options& o, const Project& p, std::pair<int, int> size,
-                    const render::HeadlessGlContext& gl, std::shared_ptr<const render::ColourConfig> colour)
+// The images a view samples, decoded on a thread of their own while the GL context, the shaders and the
+// mesh are made (the cache is thread-safe; each image is decoded once).
+struct DecodedImages {
+    render::TriplanarImages triplanar;             // the terrain view's projections
+    std::vector<render::ProjectionImages> panes;   // the material view's panes
+    QStringList warnings;
+};
+std::future<DecodedImages> decodeInBackground(const Project& p, bool materials,
+                                              std::shared_ptr<const render::ColourConfig> colour,
+                                              PhaseTimer* phases)
 {
-    render::TextureCache textures(colour);
-    QStringList textureWarnings;
-    const auto images = render::loadMaterialImages(p, textures, textureWarnings);
-    for (const QString& w : textureWarnings) err() << "strata: warning: " << w << "\n";
-    render::RenderedImage image;
-    std::string colourWarning;
-    const std::string renderError =
-        render::renderMaterialImage(p, images, size.first, size.second, image, 4096, colour, &colourWarning);
+    return std::async(std::launch::async, [p, materials, colour, phases] {
+        PhaseTimer::Scope decoding(phases, "texture decoding (beside the rest)");
+        render::TextureCache cache(colour);
+        DecodedImages d;
+        if (materials)
+            d.panes = render::loadMaterialImages(p, cache, d.warnings);
+        else
+            d.triplanar = render::loadTriplanarImages(p, cache, d.warnings);
+        return d;
+    });
+}
+
+DecodedImages awaitImages(std::future<DecodedImages>& decoding, PhaseTimer* phases)
+{
+    PhaseTimer::Scope waiting(phases, "waiting for the textures");
+    DecodedImages d = decoding.get();
+    for (const QString& w : d.warnings) err() << "strata: warning: " << w << "\n";
+    return d;
+}
+
+// What both views do after the frame: the errors and warnings, the image written, the phases (--verbose).
+int finishRender(const Options& o, const Project& p, const render::RenderedImage& image,
+                 const std::string& renderError, const std::string& colourWarning, PhaseTimer& timer)
+{
     if (!renderError.empty()) {
         err() << "strata: render: " << QString::fromStdString(renderError) << "\n";
         return kExitInvalid;
     }
     if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
+    PhaseTimer::Scope writing(&timer, "encode and write");
     if (int e = writeRendered(o, p, image)) return e;
+    writing.end();
+    if (o.verbose) err() << "strata: phases:\n" << QString::fromStdString(timer.report());
+    err().flush();
+    return 0;
+}
+
+int renderMaterials(const Options& o, const Project& p, std::pair<int, int> size,
+                    const render::HeadlessGlContext& gl, std::shared_ptr<const render::ColourConfig> colour,
+                    std::future<DecodedImages> decoding, PhaseTimer& timer)
+{
+    const DecodedImages images = awaitImages(decoding, &timer);
+    render::RenderedImage image;
+    std::string colourWarning;
+    const std::string renderError = render::renderMaterialImage(p, images.panes, size.first, size.second, image,
+                                                                4096, colour, &colourWarning, {}, &timer);
+    if (int e = finishRender(o, p, image, renderError, colourWarning, timer)) return e;
     const QStringList panes = materialPaneLabels(p.materials.panes);
     out() << QStringLiteral("%1: %2x%3, material view%4: %5 (render on %6) -> %7\n")
                  .arg(o.project)
@@ -297,8 +345,65 @@ int renderMaterials(const Options& o, const Project& p, std::pair<int, int> size
     return 0;
 }
 
+// The terrain view, from the mesher the choice names (the GPU's mesh stays on the GPU). `cpuMesh`, when
+// given, has been building since before the GL context: it is the mesh unless the GPU mesher is chosen.
+int renderTerrain(const Options& o, const Project& p, std::pair<int, int> size,
+                  const render::HeadlessGlContext& gl, std::shared_ptr<const render::ColourConfig> colour,
+                  std::future<DecodedImages> decoding, std::unique_ptr<MeshInBackground> cpuMesh,
+                  PhaseTimer& timer)
+{
+    render::GpuTerrainMesher gpu;
+    render::MesherChoice choice = render::chooseMesher(o.mesher.toStdString(), render::glRendererName(),
+                                                       render::MesherAsker::CommandLine);
+    if (choice.kind == render::MesherKind::Gpu) {
+        cpuMesh.reset(); // cancelled: the GPU makes the mesh
+        PhaseTimer::Scope meshing(&timer, "mesh (GPU)");
+        if (!gpu.initialize() || gpu.request(p) < 0) choice = render::gpuUnavailable(gpu.error());
+        else gpu.finish();
+        if (!gpu.refusal().empty()) {
+            err() << o.project << ": " << QString::fromStdString(gpu.refusal()) << "\n";
+            gpu.release();
+            return kExitInvalid;
+        }
+    }
+    if (choice.kind == render::MesherKind::Cpu && !cpuMesh)
+        cpuMesh = std::make_unique<MeshInBackground>(p, o.threads, &timer); // the GPU mesher failed
+    render::TerrainSource source;
+    if (cpuMesh) {
+        source.mesh = &cpuMesh->mesh();
+        // Waited for only once the textures are uploaded and the shaders built.
+        source.awaitMesh = [&] { return cpuMesh->wait().error.toStdString(); };
+    } else {
+        source.gpu = &gpu;
+    }
+    source.textures = awaitImages(decoding, &timer).triplanar;
+    render::RenderedImage image;
+    std::string colourWarning;
+    const std::string renderError = render::renderImage(p, source, size.first, size.second, image, 4096, colour,
+                                                        &colourWarning, {}, &timer);
+    gpu.release();
+    if (cpuMesh && !cpuMesh->wait().error.isEmpty()) { // refused by the memory budget: no render
+        err() << o.project << ": " << cpuMesh->wait().error << "\n";
+        return kExitInvalid;
+    }
+    if (int e = finishRender(o, p, image, renderError, colourWarning, timer)) return e;
+    const double meshMs = cpuMesh ? cpuMesh->wait().totalMs() : gpu.stats().lastRebuildMs;
+    const size_t triangles = cpuMesh ? cpuMesh->mesh().triangleCount() : gpu.stats().triangles;
+    out() << QStringLiteral("%1: %2x%3, %4 triangles (%5, %6 ms; render on %7) -> %8\n")
+                 .arg(o.project)
+                 .arg(size.first)
+                 .arg(size.second)
+                 .arg(triangles)
+                 .arg(QString::fromStdString(choice.reason))
+                 .arg(meshMs, 0, 'f', 0)
+                 .arg(QString::fromStdString(gl.description()), o.output);
+    return 0;
+}
+
 int renderCommand(const Options& o)
 {
+    PhaseTimer timer; // from the process's start: the first phase is the loader's and Qt's
+    timer.add("start-up (loader, Qt)", 0, timer.nowMs());
     if (o.output.isEmpty())
         return usage(QStringLiteral("render: where to? (strata render PROJECT -o IMAGE.png|.jpg|.tif|.exr)"));
     if (!render::imageFormatForPath(o.output))
@@ -315,84 +420,35 @@ int renderCommand(const Options& o)
     if (!size) return usage(error);
     if (!o.view.isEmpty() && o.view != QLatin1String("terrain") && o.view != QLatin1String("materials"))
         return usage(QStringLiteral("--view: expected terrain or materials, got '%1'").arg(o.view));
-    // GL first: without it there is no point in meshing.
+    PhaseTimer::Scope reading(&timer, "project and OCIO config");
+    std::optional<Project> p = loadForMeshing(o);
+    if (!p) return kExitInvalid;
+    if (!o.materialsPreset.isEmpty()) p->materials = *applyMaterialPreset(o.materialsPreset, p->materials);
+    const bool materials = o.view.isEmpty()
+                               ? (!o.materialsPreset.isEmpty() || p->view.mode == ViewMode::Materials)
+                               : o.view == QLatin1String("materials");
+    p->view.mode = materials ? ViewMode::Materials : ViewMode::Terrain; // the image reopens on what it shows
+    std::string colourWarning;
+    const auto colour = render::ColourConfig::load(colourWarning);
+    if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
+    reading.end();
+
+    // The textures and the CPU mesh start before the GL context, which takes its driver's loading time:
+    // the mesh when the choice would be the CPU on a software driver, i.e. unless the GPU was asked for
+    // (on a hardware driver auto picks the GPU, and this mesh is cancelled once that is known).
+    auto decoding = decodeInBackground(*p, materials, colour, &timer);
+    std::unique_ptr<MeshInBackground> cpuMesh;
+    if (!materials && render::chooseMesher(o.mesher.toStdString(), "llvmpipe").kind == render::MesherKind::Cpu)
+        cpuMesh = std::make_unique<MeshInBackground>(*p, o.threads, &timer);
+    PhaseTimer::Scope egl(&timer, "EGL context");
     render::HeadlessGlContext gl;
     if (!gl.create()) {
         err() << "strata: render: " << QString::fromStdString(gl.error()) << "\n";
         return kExitInvalid;
     }
-    std::optional<Project> p = loadForMeshing(o);
-    if (!p) return kExitInvalid;
-    if (!o.materialsPreset.isEmpty()) p->materials = *applyMaterialPreset(o.materialsPreset, p->materials);
-    std::string colourWarning;
-    const auto colour = render::ColourConfig::load(colourWarning);
-    if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
-    const bool materials = o.view.isEmpty()
-                               ? (!o.materialsPreset.isEmpty() || p->view.mode == ViewMode::Materials)
-                               : o.view == QLatin1String("materials");
-    if (materials) {
-        p->view.mode = ViewMode::Materials; // so that the image reopens on what it shows
-        return renderMaterials(o, *p, *size, gl, colour);
-    }
-    p->view.mode = ViewMode::Terrain;
-
-    // The mesh from the mesher the choice names (the GPU's stays on the GPU).
-    render::GpuTerrainMesher gpu;
-    render::MesherChoice choice = render::chooseMesher(o.mesher.toStdString(), render::glRendererName(),
-                                                       render::MesherAsker::CommandLine);
-    if (choice.kind == render::MesherKind::Gpu && !gpu.initialize())
-        choice = render::gpuUnavailable(gpu.error());
-    render::TerrainSource source;
-    Mesh mesh;
-    double meshMs = 0;
-    size_t triangles = 0;
-    if (choice.kind == render::MesherKind::Gpu && gpu.request(*p) < 0)
-        choice = render::gpuUnavailable(gpu.error());
-    if (choice.kind == render::MesherKind::Gpu) {
-        gpu.finish();
-        if (!gpu.refusal().empty()) {
-            err() << o.project << ": " << QString::fromStdString(gpu.refusal()) << "\n";
-            gpu.release();
-            return kExitInvalid;
-        }
-        source.gpu = &gpu;
-        meshMs = gpu.stats().lastRebuildMs;
-        triangles = gpu.stats().triangles;
-    } else {
-        TerrainBuilder builder;
-        const TerrainBuildStats built = builder.build(*p, mesh, o.threads);
-        if (!built.error.isEmpty()) {
-            err() << o.project << ": " << built.error << "\n";
-            return kExitInvalid;
-        }
-        meshMs = built.totalMs();
-        source.mesh = &mesh;
-        triangles = mesh.triangleCount();
-    }
-    render::TextureCache textures(colour);
-    QStringList textureWarnings;
-    source.textures = render::loadTriplanarImages(*p, textures, textureWarnings);
-    for (const QString& w : textureWarnings) err() << "strata: warning: " << w << "\n";
-
-    render::RenderedImage image;
-    const std::string renderError =
-        render::renderImage(*p, source, size->first, size->second, image, 4096, colour, &colourWarning);
-    gpu.release();
-    if (!renderError.empty()) {
-        err() << "strata: render: " << QString::fromStdString(renderError) << "\n";
-        return kExitInvalid;
-    }
-    if (!colourWarning.empty()) err() << "strata: warning: " << QString::fromStdString(colourWarning) << "\n";
-    if (int e = writeRendered(o, *p, image)) return e;
-    out() << QStringLiteral("%1: %2x%3, %4 triangles (%5, %6 ms; render on %7) -> %8\n")
-                 .arg(o.project)
-                 .arg(size->first)
-                 .arg(size->second)
-                 .arg(triangles)
-                 .arg(QString::fromStdString(choice.reason))
-                 .arg(meshMs, 0, 'f', 0)
-                 .arg(QString::fromStdString(gl.description()), o.output);
-    return 0;
+    egl.end();
+    if (materials) return renderMaterials(o, *p, *size, gl, colour, std::move(decoding), timer);
+    return renderTerrain(o, *p, *size, gl, colour, std::move(decoding), std::move(cpuMesh), timer);
 }
 
 // The numbers docs/project-format.md's Limits table states, as this build and this machine have them.
@@ -439,6 +495,7 @@ QString helpText()
         "                                       ambient occlusion (OBJ: vertex colour, PLY: 'ao' property)\n"
         "  strata render PROJECT -o IMAGE.png|.jpg|.tif|.exr [--size WxH] [--view terrain|materials]\n"
         "                [--materials-preset NAME] [--depth N] [--mesher auto|gpu|cpu] [--set K=V ...]\n"
+        "                [--verbose]\n"
         "                                       render the project's terrain or material view headless\n"
         "                                       (no display, EGL);\n"
         "                                       PNG/JPEG/TIFF through the view transform, EXR scene-linear;\n"
@@ -466,6 +523,8 @@ QString helpText()
         "                    the seed's figures 7 and 8), and the material view unless --view says "
         "otherwise\n"
         "  --depth N         bits per channel: PNG/TIFF 8 or 16, EXR 16 (half) or 32 (float)\n"
+        "  -v, --verbose     render: how long each phase took (start-up, project, EGL context, texture\n"
+        "                    decoding, mesh, shaders, uploads, frame, encode) and when it started, on stderr\n"
         "\n"
         "Exit status: 0 success, 1 invalid input or failed write, 2 usage error.\n"
         "The subcommands need no display.\n");

@@ -10,6 +10,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <set>
 #include <vector>
 
@@ -37,6 +39,17 @@ std::optional<QString> readBackError(const QString& path, int width, int height)
     if (!ok || !late.empty())
         return QStringLiteral("the written file is truncated (%1)").arg(late.empty() ? QStringLiteral("read failed") : qs(late));
     return std::nullopt;
+}
+
+// The display pixels at 8 bits, rounded to nearest: v * 255 / 65535 is never exactly halfway between two
+// integers (65535 = 255 * 257 and 257 is odd), so this is the value OpenImageIO's conversion through float
+// gives, at a tenth of its cost (it was half the time of writing a PNG).
+std::vector<uint8_t> toEightBits(const std::vector<uint16_t>& pixels)
+{
+    std::vector<uint8_t> out(pixels.size());
+    std::transform(pixels.begin(), pixels.end(), out.begin(),
+                   [](uint16_t v) { return uint8_t((uint32_t(v) * 255u + 32767u) / 65535u); });
+    return out;
 }
 
 } // namespace
@@ -88,6 +101,9 @@ std::optional<QString> writeImage(const QString& path, const RenderedImage& imag
     if (exr || format == QLatin1String("png"))
         spec.attribute(kProjectMetadataKey, std::string(projectJson.constData(), size_t(projectJson.size())));
     if (format == QLatin1String("jpg")) spec.attribute("Compression", "jpeg:92");
+    // One PNG filter for every row ("up": each byte less the one above) instead of libpng's trial of all
+    // five per row: a render of the default project at 1280x720 encodes in about half the time, 3% larger.
+    if (format == QLatin1String("png")) spec.attribute("png:filter", 0x20); // PNG_FILTER_UP
 
     // Write next to the target under a unique temporary name with the same extension (OIIO picks its
     // writer by it), check it reads back whole, then rename: a failed, interrupted or concurrent export
@@ -104,8 +120,9 @@ std::optional<QString> writeImage(const QString& path, const RenderedImage& imag
     auto out = OIIO::ImageOutput::create(temporary.toStdString());
     if (!out) return fail(QStringLiteral("cannot write"), qs(OIIO::geterror()));
     if (!out->open(temporary.toStdString(), spec)) return fail(QStringLiteral("cannot write"), qs(out->geterror()));
-    const bool ok = exr ? out->write_image(OIIO::TypeDesc::HALF, image.sceneLinear.data())
-                        : out->write_image(OIIO::TypeDesc::UINT16, image.display.data());
+    const bool ok = exr        ? out->write_image(OIIO::TypeDesc::HALF, image.sceneLinear.data())
+                    : depth == 8 ? out->write_image(OIIO::TypeDesc::UINT8, toEightBits(image.display).data())
+                                 : out->write_image(OIIO::TypeDesc::UINT16, image.display.data());
     const QString e = ok ? QString() : qs(out->geterror());
     const bool closed = out->close();
     if (!ok || !closed) return fail(QStringLiteral("write failed"), e.isEmpty() ? qs(out->geterror()) : e);

@@ -59,6 +59,12 @@ std::string renderTiles(Renderer& renderer, FrameOf frameOf, const ColourSetting
     return {};
 }
 
+// GL runs behind the calls: a phase is timed to the end of what it asked for only when that is done.
+void finishFor(const PhaseTimer* phases)
+{
+    if (phases) glFinish();
+}
+
 std::string checkSize(int width, int height)
 {
     if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
@@ -67,19 +73,25 @@ std::string checkSize(int width, int height)
     return {};
 }
 
-// What both views share: the size check, a renderer initialised and given its inputs by `setUp`, the
-// colour config, the tiles, the colour warning, the GL objects freed.
+// What both views share: the size check, a renderer initialised and given its inputs by `setUp` (an
+// error message stops there), the colour config, the tiles, the colour warning, the GL objects freed.
 template <class Renderer, class SetUp, class FrameOf>
 std::string renderWhole(const Project& project, SetUp setUp, FrameOf frameOf, int width, int height,
                         RenderedImage& out, int maxTile, std::shared_ptr<const ColourConfig> colour,
-                        std::string* warning, const RenderProgress& progress)
+                        std::string* warning, const RenderProgress& progress, PhaseTimer* phases)
 {
     if (std::string e = checkSize(width, height); !e.empty()) return e;
     Renderer renderer;
+    PhaseTimer::Scope building(phases, "renderer set-up (shaders)");
     if (!renderer.initialize()) return renderer.error();
     if (!renderer.error().empty()) return renderer.error(); // an image of the error shader is no render
-    setUp(renderer);
+    building.end();
+    if (std::string e = setUp(renderer); !e.empty()) {
+        renderer.release();
+        return e;
+    }
     renderer.setColourConfig(std::move(colour));
+    PhaseTimer::Scope frame(phases, "frame");
     const std::string error = renderTiles(
         renderer,
         [&](glm::ivec4 tile) {
@@ -88,6 +100,7 @@ std::string renderWhole(const Project& project, SetUp setUp, FrameOf frameOf, in
             return f;
         },
         project.colour, width, height, maxTile, out, progress);
+    frame.end();
     if (warning) *warning = renderer.colourError();
     renderer.release();
     return error;
@@ -97,28 +110,44 @@ std::string renderWhole(const Project& project, SetUp setUp, FrameOf frameOf, in
 
 std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
                         RenderedImage& out, int maxTile, std::shared_ptr<const ColourConfig> colour,
-                        std::string* warning, const RenderProgress& progress)
+                        std::string* warning, const RenderProgress& progress, PhaseTimer* phases)
 {
     return renderWhole<TerrainRenderer>(
         project,
-        [&](TerrainRenderer& r) {
+        [&](TerrainRenderer& r) -> std::string {
+            PhaseTimer::Scope textureUpload(phases, "texture uploads");
+            r.setTextures(source.textures);
+            finishFor(phases);
+            textureUpload.end();
+            if (source.awaitMesh) {
+                PhaseTimer::Scope waiting(phases, "waiting for the mesh");
+                if (std::string e = source.awaitMesh(); !e.empty()) return e;
+            }
+            PhaseTimer::Scope meshUpload(phases, "mesh upload");
             if (source.mesh) r.upload(*source.mesh);
             r.setGpuMesher(source.gpu);
-            r.setTextures(source.textures);
+            finishFor(phases);
+            return {};
         },
         [&] { return terrainFrame(project, width, height); }, width, height, out, maxTile, std::move(colour),
-        warning, progress);
+        warning, progress, phases);
 }
 
 std::string renderMaterialImage(const Project& project, const std::vector<ProjectionImages>& paneImages,
                                 int width, int height, RenderedImage& out, int maxTile,
                                 std::shared_ptr<const ColourConfig> colour, std::string* warning,
-                                const RenderProgress& progress)
+                                const RenderProgress& progress, PhaseTimer* phases)
 {
     return renderWhole<MaterialRenderer>(
-        project, [&](MaterialRenderer& r) { r.setPaneImages(paneImages); },
+        project,
+        [&](MaterialRenderer& r) {
+            PhaseTimer::Scope textureUpload(phases, "texture uploads");
+            r.setPaneImages(paneImages);
+            finishFor(phases);
+            return std::string();
+        },
         [&] { return materialFrame(project, width, height); }, width, height, out, maxTile, std::move(colour),
-        warning, progress);
+        warning, progress, phases);
 }
 
 std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,

@@ -5,6 +5,7 @@
 
 #include "MaterialRenderer.h"
 #include "Mesh.h"
+#include "PhaseTimer.h"
 #include "Project.h"
 #include "RenderedImage.h"
 #include "TerrainRenderer.h"
@@ -25,19 +26,25 @@ struct TerrainSource {
     const Mesh* mesh = nullptr;
     const GpuTerrainMesher* gpu = nullptr;
     TriplanarImages textures;
+    // When set, called once the shaders are built and the textures uploaded, before `mesh` is read: until
+    // then the mesh may still be in the making on other threads (strata render meshes beside its GL
+    // set-up). A message it returns stops the render with that error.
+    std::function<std::string()> awaitMesh;
 };
 
 // An empty string on success, otherwise what went wrong. `colour` gives the display/view transforms
 // (nullptr: the built-in sRGB curve); a project display/view the config lacks is reported in `warning`.
+// `phases`, when given, gets the renderer's set-up (shader builds), the uploads and the frame.
 std::string renderImage(const Project& project, const TerrainSource& source, int width, int height,
                         RenderedImage& out, int maxTile = 4096,
                         std::shared_ptr<const ColourConfig> colour = nullptr, std::string* warning = nullptr,
-                        const RenderProgress& progress = {});
+                        const RenderProgress& progress = {}, PhaseTimer* phases = nullptr);
 // The material view (materials.panes, their camera and the wipe) with each pane's images.
 std::string renderMaterialImage(const Project& project, const std::vector<ProjectionImages>& paneImages,
                                 int width, int height, RenderedImage& out, int maxTile = 4096,
                                 std::shared_ptr<const ColourConfig> colour = nullptr,
-                                std::string* warning = nullptr, const RenderProgress& progress = {});
+                                std::string* warning = nullptr, const RenderProgress& progress = {},
+                                PhaseTimer* phases = nullptr);
 // The same for a CPU mesh without textures.
 std::string renderImage(const Project& project, const Mesh& mesh, int width, int height, RenderedImage& out,
                         int maxTile = 4096, std::shared_ptr<const ColourConfig> colour = nullptr,

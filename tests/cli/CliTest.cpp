@@ -216,6 +216,62 @@ TEST(Cli, RenderSaysWhichMesherMadeTheTerrain)
         << env.out.toStdString();
 }
 
+// --verbose names every phase of a render (issue 12: where strata render spends its time), for either
+// view and either mesher; the times themselves are the machine's and not tested.
+TEST(Cli, RenderVerboseNamesEachPhase)
+{
+    QTemporaryDir dir;
+    const QStringList base = {"render", kSphere, "-o", dir.filePath("v.png"), "--size", "64x36"};
+    const QStringList common = {"start-up (loader, Qt)", "project and OCIO config", "EGL context",
+                                "texture decoding", "waiting for the textures", "renderer set-up (shaders)",
+                                "texture uploads", "frame", "encode and write", "wall"};
+    const CommandResult cpu = strata(base + QStringList{"--mesher", "cpu", "--verbose"});
+    ASSERT_EQ(cpu.exitCode, 0) << cpu.err.toStdString();
+    EXPECT_TRUE(cpu.out.contains("CPU mesher")) << "the summary line stays on stdout";
+    for (const QString& phase : common + QStringList{"mesh (CPU", "density", "marching cubes",
+                                                     "ambient occlusion", "waiting for the mesh", "mesh upload"})
+        EXPECT_TRUE(cpu.err.contains(phase)) << phase.toStdString() << "\n" << cpu.err.toStdString();
+    const CommandResult gpu = strata(base + QStringList{"--mesher", "gpu", "-v"});
+    ASSERT_EQ(gpu.exitCode, 0) << gpu.err.toStdString();
+    for (const QString& phase : common + QStringList{"mesh (GPU)"})
+        EXPECT_TRUE(gpu.err.contains(phase)) << phase.toStdString() << "\n" << gpu.err.toStdString();
+    const CommandResult materials = strata(base + QStringList{"--view", "materials", "--verbose"});
+    ASSERT_EQ(materials.exitCode, 0) << materials.err.toStdString();
+    for (const QString& phase : common)
+        EXPECT_TRUE(materials.err.contains(phase)) << phase.toStdString() << "\n" << materials.err.toStdString();
+    EXPECT_FALSE(materials.err.contains("mesh")) << "the material view builds no terrain";
+    EXPECT_FALSE(strata(base).err.contains("phases")) << "quiet without --verbose";
+    EXPECT_TRUE(strata({"--help"}).out.contains("--verbose"));
+}
+
+// 8-bit files are converted from the 16-bit display pixels by render/ImageFile (it was OpenImageIO's
+// conversion through float, half the time of writing a PNG): every 16-bit value must give the byte that
+// conversion gave, and the file must hold those bytes.
+TEST(CliImage, EightBitFilesHoldWhatOpenImageIOsConversionGave)
+{
+    ::strata::render::RenderedImage image;
+    image.width = 256;
+    image.height = 256; // 65536 pixels: each 16-bit value once in each colour channel
+    // Opaque, as renders are: OpenImageIO's PNG reader and writer (un)premultiply by a partial alpha.
+    for (int v = 0; v < 65536; ++v)
+        image.display.insert(image.display.end(), {uint16_t(v), uint16_t(65535 - v), uint16_t(v * 3), 65535});
+    std::vector<uint8_t> expected(image.display.size());
+    ASSERT_TRUE(OIIO::convert_pixel_values(OIIO::TypeDesc::UINT16, image.display.data(), OIIO::TypeDesc::UINT8,
+                                           expected.data(), int(image.display.size())));
+    QTemporaryDir dir;
+    for (const char* name : {"ramp.png", "ramp.tif"}) {
+        const QString path = dir.filePath(QLatin1String(name));
+        const auto error = ::strata::render::writeImage(path, image, {8}, "{}");
+        ASSERT_FALSE(error) << error->toStdString();
+        auto in = OIIO::ImageInput::open(path.toStdString());
+        ASSERT_TRUE(in) << name;
+        EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT8) << name;
+        std::vector<uint8_t> read(expected.size());
+        ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, read.data())) << name;
+        EXPECT_TRUE(read == expected) << name;
+    }
+}
+
 // The EGL device platform is what NVIDIA's driver offers; Mesa has it too, so it is tested here.
 TEST(Cli, RenderRunsOnEitherHeadlessEglPlatform)
 {
