@@ -42,7 +42,7 @@ bool MaterialRenderer::initialize()
         error_ += (error_.empty() ? "" : "\n") + program->error();
         if (!program->build(vs, "error.frag")) return false;
     }
-    if (!target_.initialize()) error_ += (error_.empty() ? "" : "\n") + target_.error();
+    if (!target_.initialize() || !target_.error().empty()) error_ += (error_.empty() ? "" : "\n") + target_.error();
     if (!labels_.initialize()) error_ += (error_.empty() ? "" : "\n") + labels_.error();
     grey_ = uploadSolidTexture(3, {0.3f, 0.3f, 0.3f});
     flatNormal_ = uploadSolidTexture(3, {0.5f, 0.5f, 1.0f});

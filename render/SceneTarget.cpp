@@ -10,6 +10,9 @@ bool SceneTarget::initialize()
         error_ = displayProgram_.error();
         return false;
     }
+    // Built now, not inside the first reduced frame, whose cost the frame budget measures; a failure is
+    // reported with the renderer's and reduced frames show magenta.
+    if (!upscaleProgram_.build("fullscreen.vert", "upscale.frag")) error_ = upscaleProgram_.error();
     return true;
 }
 
@@ -90,10 +93,6 @@ void SceneTarget::present(GLuint framebuffer, const ColourSettings& colour, bool
 
 void SceneTarget::upscale(GLuint framebuffer, glm::ivec2 display)
 {
-    if (!upscaleProgram_.valid() && !upscaleTried_) {
-        upscaleTried_ = true; // a shader that failed once fails again: no rebuild every frame
-        if (!upscaleProgram_.build("fullscreen.vert", "upscale.frag")) error_ = upscaleProgram_.error();
-    }
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, display.x, display.y);
     if (!upscaleProgram_.valid()) {
@@ -175,7 +174,6 @@ void SceneTarget::release()
 {
     displayProgram_.release();
     upscaleProgram_.release();
-    upscaleTried_ = false;
     ocioPass_.release();
     releaseTargets();
     if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);

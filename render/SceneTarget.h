@@ -50,7 +50,7 @@ private:
     void upscale(GLuint framebuffer, glm::ivec2 display);
 
     ShaderProgram displayProgram_; // the built-in curve
-    ShaderProgram upscaleProgram_; // built on the first reduced frame
+    ShaderProgram upscaleProgram_; // reduced frames up to the display
     std::shared_ptr<const ColourConfig> colourConfig_;
     OcioDisplayPass ocioPass_;
     std::string colourError_, error_;
@@ -61,7 +61,6 @@ private:
     GLuint displayFramebuffer_ = 0, displayTexture_ = 0;
     glm::ivec2 size_{0, 0}, displaySize_{0, 0};
     int samples_ = kSamples;
-    bool upscaleTried_ = false;
 };
 
 } // namespace strata::render

@@ -49,7 +49,7 @@ bool TerrainRenderer::initialize()
         error_ += (error_.empty() ? "" : "\n") + program->error();
         if (!program->build(vs, "error.frag")) return false; // not even the error shader: no GL worth using
     }
-    if (!target_.initialize()) error_ += (error_.empty() ? "" : "\n") + target_.error();
+    if (!target_.initialize() || !target_.error().empty()) error_ += (error_.empty() ? "" : "\n") + target_.error();
     create(full_);
     create(coarse_);
     grey_ = uploadSolidTexture(3, {0.3f, 0.3f, 0.3f});

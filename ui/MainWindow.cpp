@@ -13,6 +13,7 @@
 #include "StudioShortcuts.h"
 #include "TerrainRebuilder.h"
 #include "MemoryBudgetSetting.h"
+#include "ProgressiveBuild.h"
 #include "ViewportQualityMenu.h"
 #include "BuildBudget.h"
 #include "TerrainViewport.h"
@@ -138,7 +139,11 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
     connect(viewport_, &TerrainViewport::frameDrawn, this, [this] { updateOverlay(); });
 
     rebuilding_ = new RebuildIndicator(viewport_);
-    connect(rebuilder_, &TerrainRebuilder::started, this, [this] { busy_->setVisible(true); });
+    connect(rebuilder_, &TerrainRebuilder::started, this, [this] {
+        busy_->setVisible(true);
+        viewport_->setBuilding(true);
+    });
+    connect(rebuilder_, &TerrainRebuilder::idle, viewport_, [this] { viewport_->setBuilding(false); });
     connect(rebuilder_, &TerrainRebuilder::meshReady, this,
             [this](std::shared_ptr<const Mesh> mesh, const TerrainBuildStats& stats) {
                 if (glFailure_.isEmpty())
@@ -921,7 +926,8 @@ void MainWindow::onProjectChanged(const Project& before, const Project& after)
         return;
     }
     if (meshInputsDiffer(before, after) || reset || meshesShown_ == 0) {
-        coarseOnlyRequested_ = doc_->inGesture() && !reset;
+        // Only grids with a coarse stage wait for the drag's end (the others are built whole at once).
+        coarseOnlyRequested_ = doc_->inGesture() && !reset && coarseStride(after.grid) > 1;
         viewport_->requestTerrain(after, coarseOnlyRequested_);
         lastMesh_.reset(); // no longer this project's terrain; the next CPU mesh is
         meshRequestedFor_ = after;

@@ -1,5 +1,7 @@
 #include "TerrainRebuilder.h"
 
+#include "BuildBudget.h"
+#include "DensityKernel.h"
 #include "ProgressiveBuild.h"
 
 #include <QMetaObject>
@@ -100,14 +102,33 @@ void TerrainRebuilder::run()
         QMetaObject::invokeMethod(
             this, [this] { Q_EMIT started(); }, Qt::QueuedConnection);
         auto finish = [this] {
-            std::lock_guard lock(mutex_);
-            building_ = false;
-            return !quit_;
+            bool idle = false;
+            {
+                std::lock_guard lock(mutex_);
+                building_ = false;
+                if (quit_) return false;
+                idle = !pending_.has_value();
+            }
+            if (idle)
+                QMetaObject::invokeMethod(
+                    this, [this] { Q_EMIT this->idle(); }, Qt::QueuedConnection);
+            return true;
         };
         TerrainBuildStats stats;
         const int stride = coarseStride(project.grid);
-        if (stride > 1 && !(coarseMade && !meshInputsDiffer(*coarseMade, project))) {
+        const bool coarseIsMade = coarseMade && !meshInputsDiffer(*coarseMade, project);
+        if (stride > 1 && coarseOnly && coarseIsMade) {
+            if (!finish()) return;
+            continue;
+        }
+        if (stride > 1 && !coarseIsMade) {
             coarseMade.reset();
+            // The full build's budget first: an edit that cannot be built shows no coarse version of itself.
+            if (auto refused = checkBuildBudget(project, DensityKernel(project.density), buildBudgetBytes())) {
+                if (!finish()) return;
+                refuse(*refused);
+                continue;
+            }
             TerrainBuildStats coarseStats;
             const bool whole = buildCoarse(coarseBuilder, project, stride, coarseStats);
             if (!coarseStats.error.isEmpty()) {

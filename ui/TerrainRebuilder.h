@@ -34,6 +34,8 @@ public:
 Q_SIGNALS:
     // All delivered on the GUI thread.
     void started();
+    // Nothing more to build: the stages of the last request are all posted (before its last one arrives).
+    void idle();
     // The coarse stage: the grid at every `stride`-th point, with its occlusion.
     void coarseReady(std::shared_ptr<const strata::Mesh> mesh, strata::TerrainBuildStats stats, int stride);
     void meshReady(std::shared_ptr<const strata::Mesh> mesh, strata::TerrainBuildStats stats);

@@ -72,6 +72,11 @@ void TerrainViewport::releaseGl()
     materials_->release();
     gpu_->release();
     if (gpuCoarse_) gpuCoarse_->release();
+    gpuCoarse_.reset();
+    renderer_->setGpuMesher(nullptr);
+    renderer_->setCoarseGpuMesher(nullptr);
+    gpuFullCurrent_ = true;
+    gpuCoarseCurrent_ = false;
     doneCurrent();
     glReady_ = false;
 }
@@ -152,7 +157,8 @@ void TerrainViewport::paintGL()
     const qreal dpr = devicePixelRatioF();
     const glm::ivec2 display(int(width() * dpr), int(height() * dpr));
     render::FrameBudget& budget = budgets_[mode_ == ViewMode::Materials ? 1 : 0];
-    render::FrameQuality quality = budget.next(moving_ || drag_ != Drag::None || interacting_);
+    render::FrameQuality quality =
+        budget.next(moving_ || drag_ != Drag::None || interacting_ || building_ || gpuStagesPending());
     // What is drawn, as the budget must learn it: the coarse mesh only where there is one.
     quality.coarseMesh = quality.coarseMesh && mode_ == ViewMode::Terrain && renderer_->hasCoarseMesh();
     const glm::ivec2 scene = render::sceneSize(display, quality.scale);
@@ -163,7 +169,8 @@ void TerrainViewport::paintGL()
         f.width = scene.x;
         f.height = scene.y;
         f.quality = quality;
-        f.labels = quality.scale == 1.0f; // reduced, they would come out larger and blurred: back at rest
+        // Reduced, they would come out larger and blurred: back at rest (Always Fast keeps them).
+        f.labels = quality.scale == 1.0f || budget.preference() == render::FrameQualityPreference::AlwaysFast;
         materials_->renderScene(f);
         materials_->present(defaultFramebufferObject(), colour_, display);
         colourProblemText = materials_->colourError();
@@ -183,7 +190,9 @@ void TerrainViewport::paintGL()
     budget.record(quality, lastFrameMs_);
     lastQuality_ = quality;
     lastTriangles_ = renderer_->triangleCount(quality);
-    if (!quality.isFull()) restTimer_->start(); // the full frame follows the rest after this one
+    lastSceneSize_ = mode_ == ViewMode::Materials ? materials_->sceneSize() : renderer_->sceneSize();
+    // The frame at rest follows this one, when it is another (Always Fast draws the same: no loop).
+    if (quality != budget.next(false)) restTimer_->start();
     Q_EMIT frameDrawn();
     const QString colourError = QString::fromStdString(colourProblemText);
     if (colourError != lastColourError_) {
@@ -208,15 +217,23 @@ void TerrainViewport::changed()
 
 void TerrainViewport::rested()
 {
-    if (drag_ != Drag::None || interacting_) return; // the release or the gesture's end starts it again
+    // The release, the gesture's end or the last stage of a rebuild starts the timer again.
+    if (drag_ != Drag::None || interacting_ || building_ || gpuStagesPending()) return;
     moving_ = false;
-    if (!lastQuality_.isFull()) update(); // the full frame, once; nothing when it is already on screen
+    const render::FrameBudget& budget = budgets_[mode_ == ViewMode::Materials ? 1 : 0];
+    if (budget.next(false) != lastQuality_) update(); // the frame at rest, once; nothing when it is on screen
 }
 
 void TerrainViewport::setInteracting(bool interacting)
 {
     interacting_ = interacting;
     if (!interacting) restTimer_->start();
+}
+
+void TerrainViewport::setBuilding(bool building)
+{
+    building_ = building;
+    if (!building) restTimer_->start();
 }
 
 void TerrainViewport::setFramePreference(render::FrameQualityPreference preference)
@@ -255,29 +272,22 @@ void TerrainViewport::requestTerrain(const Project& project, bool coarseOnly)
         return;
     }
     if (!gpuMeshing_) {
+        // No coarse stage for this grid: the coarse mesh drawn so far is another grid's.
+        if (coarseStride(project.grid) == 1) setCoarseMesh(nullptr);
         Q_EMIT cpuMeshNeeded(project, coarseOnly);
         return;
     }
     makeCurrent();
     const int stride = gpuCoarse_ ? coarseStride(project.grid) : 1;
-    int coarseBlocks = 0;
-    if (stride > 1) {
-        coarseBlocks = gpuCoarse_->request(coarseProject(project, stride));
-        gpuCoarseCurrent_ = coarseBlocks == 0 && gpuCoarse_->refusal().empty() && gpuCoarse_->stats().triangles > 0;
-    } else {
-        gpuCoarseCurrent_ = false;
-    }
     // A drag asks for the coarse stage only, when there is one; the full request follows at its end.
-    const int blocks = coarseOnly && stride > 1 ? 0 : gpu_->request(project);
-    doneCurrent();
-    if (coarseOnly && stride > 1) {
-        gpuFullCurrent_ = false;
-        drawGpuMeshes();
-        if (coarseBlocks > 0) gpuTimer_->start();
-        return;
-    }
+    const bool fullNow = !(coarseOnly && stride > 1);
+    const int blocks = fullNow ? gpu_->request(project) : 0;
     if (blocks < 0) {
         // This grid does not fit the driver: the CPU mesher from now on, and the status bar says why.
+        gpuTimer_->stop();
+        gpuCoarse_->release();
+        gpuCoarse_.reset();
+        doneCurrent();
         gpuMeshing_ = false;
         renderer_->setGpuMesher(nullptr);
         renderer_->setCoarseGpuMesher(nullptr);
@@ -285,16 +295,37 @@ void TerrainViewport::requestTerrain(const Project& project, bool coarseOnly)
         Q_EMIT cpuMeshNeeded(project, coarseOnly);
         return;
     }
-    gpuFullCurrent_ = blocks == 0 && gpu_->refusal().empty();
+    const bool refused = fullNow && !gpu_->refusal().empty();
+    // What was in flight belongs to an older request now: never swapped in as this one's, nor stepped.
+    gpuFullStale_ = !fullNow;
+    gpuFullCurrent_ = fullNow && blocks == 0 && !refused;
+    gpuCoarseStale_ = stride == 1 || refused; // a refused edit shows no coarse version of itself
+    gpuCoarseCurrent_ = false;
+    int coarseBlocks = 0;
+    if (!gpuCoarseStale_ && !gpuFullCurrent_) {
+        coarseBlocks = gpuCoarse_->request(coarseProject(project, stride));
+        gpuCoarseCurrent_ = coarseBlocks == 0 && gpuCoarse_->refusal().empty() && gpuCoarse_->stats().triangles > 0;
+        gpuCoarseStale_ = coarseBlocks < 0 || !gpuCoarse_->refusal().empty();
+    }
+    doneCurrent();
     drawGpuMeshes();
-    if (!gpu_->refusal().empty()) Q_EMIT gpuMeshRefused(QString::fromStdString(gpu_->refusal()));
-    else if (blocks == 0) Q_EMIT gpuMeshReady(gpu_->stats()); // the mesh drawn is the project's (again)
+    if (refused) Q_EMIT gpuMeshRefused(QString::fromStdString(gpu_->refusal()));
+    else if (fullNow && blocks == 0) Q_EMIT gpuMeshReady(gpu_->stats()); // the mesh drawn is the project's (again)
     if (blocks > 0) Q_EMIT gpuMeshStarted();
-    if (blocks > 0 || coarseBlocks > 0) gpuTimer_->start();
+    if (blocks > 0 || coarseBlocks > 0) {
+        gpuTimer_->start();
+        changed(); // frames stay within the budget until the stages are done
+    }
+}
+
+bool TerrainViewport::gpuStagesPending() const
+{
+    return gpuMeshing_ && ((gpu_->busy() && !gpuFullStale_) || (gpuCoarse_ && gpuCoarse_->busy() && !gpuCoarseStale_));
 }
 
 void TerrainViewport::drawGpuMeshes()
 {
+    if (!gpuMeshing_) return;
     // The newest whole mesh of the last request: the full one, else its coarse stage, else the last full.
     const bool coarseFirst = !gpuFullCurrent_ && gpuCoarseCurrent_;
     renderer_->setGpuMesher(coarseFirst ? gpuCoarse_.get() : gpu_.get());
@@ -303,31 +334,34 @@ void TerrainViewport::drawGpuMeshes()
 
 void TerrainViewport::stepGpuMesher()
 {
+    if (!gpuStagesPending()) {
+        gpuTimer_->stop();
+        return;
+    }
     makeCurrent();
     // The coarse stage first: a slice of it, or of the full mesh, per event-loop turn.
-    if (gpuCoarse_ && gpuCoarse_->busy()) {
+    if (gpuCoarse_ && gpuCoarse_->busy() && !gpuCoarseStale_) {
         const bool coarseSwapped = gpuCoarse_->step(kGpuSliceMs);
-        const bool stillBusy = gpuCoarse_->busy() || gpu_->busy();
         doneCurrent();
         if (coarseSwapped) {
             gpuCoarseCurrent_ = gpuCoarse_->refusal().empty();
             drawGpuMeshes();
             changed();
         }
-        if (!stillBusy) gpuTimer_->stop();
+        if (!gpuStagesPending()) gpuTimer_->stop();
         return;
     }
     const bool swapped = gpu_->step(kGpuSliceMs);
-    const bool busy = gpu_->busy();
     doneCurrent();
-    if (!busy) gpuTimer_->stop();
+    if (!gpuStagesPending()) gpuTimer_->stop();
+    if (!gpu_->busy() && !swapped && !gpu_->refusal().empty()) {
+        gpuCoarseCurrent_ = false; // the refused edit's coarse version goes with it
+        drawGpuMeshes();
+        Q_EMIT gpuMeshRefused(QString::fromStdString(gpu_->refusal()));
+    }
     if (swapped) {
         gpuFullCurrent_ = true;
         drawGpuMeshes();
-    }
-    if (!busy && !swapped && !gpu_->refusal().empty())
-        Q_EMIT gpuMeshRefused(QString::fromStdString(gpu_->refusal()));
-    if (swapped) {
         changed();
         Q_EMIT gpuMeshReady(gpu_->stats());
     }

@@ -91,6 +91,8 @@ public:
     const render::FrameQuality& lastFrameQuality() const { return lastQuality_; }
     // The triangles the last terrain frame drew (the coarse mesh's in a frame reduced to it).
     size_t lastFrameTriangles() const { return lastTriangles_; }
+    // The size the renderer drew the last scene at (before upscaling), in pixels.
+    glm::ivec2 lastSceneSize() const { return lastSceneSize_; }
     // Auto (the default), always full or always fast; and the budget of a moving frame, milliseconds.
     void setFramePreference(render::FrameQualityPreference preference);
     render::FrameQualityPreference framePreference() const { return budgets_[0].preference(); }
@@ -98,6 +100,9 @@ public:
     double frameBudgetMs() const { return budgets_[0].budgetMs(); }
     // A gesture elsewhere (a dock's slider or pillar drag) is open: frames stay fast until it closes.
     void setInteracting(bool interacting);
+    // A CPU rebuild is under way: frames stay within the budget until its last stage is drawn, so that
+    // only the finished terrain gets the full frame.
+    void setBuilding(bool building);
 
     // Empty while GL works; the reason otherwise (version too old, shader failure).
     const QString& glError() const { return glError_; }
@@ -158,9 +163,13 @@ private:
     // The GPU path's coarse stage (core/ProgressiveBuild.h): built before gpu_'s request, drawn until gpu_
     // swaps in the full mesh, and for frames the budget reduces to it. Null when it could not start.
     std::unique_ptr<render::GpuTerrainMesher> gpuCoarse_;
-    bool gpuFullCurrent_ = true;   // gpu_'s drawn mesh is the last request's
+    bool gpuFullCurrent_ = true;    // gpu_'s drawn mesh is the last request's
     bool gpuCoarseCurrent_ = false; // gpuCoarse_'s drawn mesh is the last request's
+    bool gpuFullStale_ = false;     // gpu_'s build in flight is an older request's (a drag's): not stepped
+    bool gpuCoarseStale_ = false;   // likewise gpuCoarse_'s (the last request had no coarse stage)
     void drawGpuMeshes();
+    // Stages of the last request the GPU meshers still have to make.
+    bool gpuStagesPending() const;
     QTimer* gpuTimer_ = nullptr;
     bool mesherDecided_ = false;
     bool gpuMeshing_ = false;
@@ -185,9 +194,11 @@ private:
     render::FrameBudget budgets_[2]; // the terrain view's and the material view's: their costs differ
     render::FrameQuality lastQuality_;
     size_t lastTriangles_ = 0;
+    glm::ivec2 lastSceneSize_{0, 0};
     QTimer* restTimer_ = nullptr;
     bool moving_ = false;      // changed within the rest time
     bool interacting_ = false; // a dock's gesture is open
+    bool building_ = false;    // a CPU rebuild is under way
 };
 
 } // namespace strata::ui

@@ -146,6 +146,23 @@ void TerrainFrame(benchmark::State& state)
 }
 BENCHMARK(TerrainFrame)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// TerrainFrame as it was measured before the frame budget (issue 12's 1356 ms): the GPU mesher's mesh and
+// no textures (grey stand-ins), so that the resting frame can be compared with the figures of then.
+void TerrainFrameUntextured(benchmark::State& state)
+{
+    const Project p = defaultProject();
+    render::GpuTerrainMesher gpu;
+    if (!readyMesher(gpu, p, state)) return;
+    render::TerrainRenderer renderer;
+    renderer.initialize();
+    renderer.setGpuMesher(&gpu);
+    renderer.setColourConfig(render::ColourConfig::bundled());
+    bench::timeFrames(state, renderer, render::terrainFrame(p, 1280, 720), p.colour);
+    renderer.release();
+    gpu.release();
+}
+BENCHMARK(TerrainFrameUntextured)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // Frames as the viewport draws them under its frame budget (default budget, Auto) at a display size, each
 // frame's cost fed back as the viewport does.
 struct BudgetedFrames {

@@ -47,13 +47,13 @@ namespace {
 const QString kBundled = QStringLiteral(":/projects/cascades.strata.json");
 const QString kSphere = QStringLiteral(STRATA_SOURCE_DIR "/resources/projects/sphere.strata.json");
 
-// Until the viewport draws nothing for a second (its full frame after the last change is drawn); false
-// when it never rests (a redraw loop).
-bool waitForRest(strata::ui::TerrainViewport* viewport)
+// Until the viewport draws nothing for a second (its frame at rest after the last change is drawn, at
+// full quality unless `full` is false); false when it never rests (a redraw loop).
+bool waitForRest(strata::ui::TerrainViewport* viewport, bool full = true)
 {
     for (int tries = 0; tries < 30; ++tries) {
         QSignalSpy frames(viewport, &strata::ui::TerrainViewport::frameDrawn);
-        if (!frames.wait(1000)) return viewport->lastFrameQuality().isFull();
+        if (!frames.wait(1000)) return !full || viewport->lastFrameQuality().isFull();
     }
     return false;
 }
@@ -418,7 +418,8 @@ private Q_SLOTS:
               longest, w.viewport()->width(), w.viewport()->height(), w.viewport()->lastFrameMs());
         // The frame budget (100 ms by default) with room for a loaded CI machine: frames while the drag
         // rebuilds are reduced to the budget (issue 12). Not measured here: the one full frame that follows
-        // at rest, which is drawn on this thread whole (150-300 ms for this viewport on an idle llvmpipe).
+        // 200 ms after the last stage, drawn on this thread whole (150-300 ms for this viewport on an idle
+        // llvmpipe); the probe stops when that stage is shown.
         QVERIFY2(longest < 400, qPrintable(QStringLiteral("the GUI thread was blocked for %1 ms").arg(longest)));
     }
 
@@ -437,12 +438,20 @@ private Q_SLOTS:
         auto action = [&w](const char* name) { return w.findChild<QAction*>(QLatin1String(name)); };
         // The smallest budget: a full frame of this project fits it on no software renderer.
         viewport->setFrameBudgetMs(strata::render::FrameBudget::kMinBudgetMs);
-        QTRY_VERIFY_WITH_TIMEOUT(viewport->lastFrameQuality().isFull(), 10000);
+        QVERIFY(waitForRest(viewport));
         QCOMPARE(viewport->framePreference(), strata::render::FrameQualityPreference::Auto);
+        if (viewport->lastFrameMs() <= strata::render::FrameBudget::kMinBudgetMs)
+            QSKIP("full frames fit the smallest budget here: none is reduced (a fast GPU)");
+        const qreal dpr = viewport->devicePixelRatioF();
+        const glm::ivec2 display(int(viewport->width() * dpr), int(viewport->height() * dpr));
+        QCOMPARE(viewport->lastSceneSize(), display);
 
         QList<strata::render::FrameQuality> during;
-        auto record = connect(viewport, &strata::ui::TerrainViewport::frameDrawn, this,
-                              [&] { during << viewport->lastFrameQuality(); });
+        QList<glm::ivec2> drawnAt; // as the renderer reports it
+        auto record = connect(viewport, &strata::ui::TerrainViewport::frameDrawn, this, [&] {
+            during << viewport->lastFrameQuality();
+            drawnAt << viewport->lastSceneSize();
+        });
         const QPoint centre = viewport->rect().center();
         QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, centre);
         for (int step = 1; step <= 12; ++step) {
@@ -464,6 +473,9 @@ private Q_SLOTS:
             QVERIFY(q.scale >= strata::render::FrameBudget::kMinScale && q.scale <= 1.0f);
         }
         QVERIFY(std::any_of(during.begin(), during.end(), [](const auto& q) { return q.scale < 1.0f; }));
+        for (qsizetype i = 0; i < during.size(); ++i)
+            QCOMPARE(drawnAt[i], strata::render::sceneSize(display, during[i].scale));
+        QVERIFY(std::any_of(drawnAt.begin(), drawnAt.end(), [&](glm::ivec2 s) { return s.x < display.x; }));
         QVERIFY2(w.findChild<QLabel*>(QStringLiteral("viewportOverlay"))->text().contains(QLatin1String("reduced")),
                  "the overlay says the frame is reduced");
 
@@ -475,6 +487,7 @@ private Q_SLOTS:
         QTest::qWait(4 * strata::render::FrameBudget::kRestMs);
         QCOMPARE(std::count_if(after.begin(), after.end(), [](const auto& q) { return q.isFull(); }), 1);
         QVERIFY(after.back().isFull());
+        QCOMPARE(viewport->lastSceneSize(), display);
         QVERIFY(w.findChild<QLabel*>(QStringLiteral("viewportOverlay"))->text().contains(QLatin1String("full quality")));
 
         // Always Full: a drag is drawn at full quality.
@@ -487,7 +500,44 @@ private Q_SLOTS:
         QSignalSpy zoomed(viewport, &strata::ui::TerrainViewport::frameDrawn);
         QVERIFY(zoomed.wait(10000));
         QVERIFY(viewport->lastFrameQuality().isFull());
+
+        // Always Fast: reduced at rest too, drawn once (no redraw loop).
+        action("actionQualityFast")->trigger();
+        QVERIFY(waitForRest(viewport, false));
+        QVERIFY(!viewport->lastFrameQuality().isFull());
+        {
+            QSignalSpy idle(viewport, &strata::ui::TerrainViewport::frameDrawn);
+            QTest::qWait(4 * strata::render::FrameBudget::kRestMs);
+            QCOMPARE(idle.count(), 0);
+        }
         action("actionQualityAuto")->trigger();
+    }
+
+    // A project without a coarse stage (a small grid) opened after one with it: frames reduced to the coarse
+    // mesh must not draw the last project's (they draw this one's full mesh).
+    void theLastProjectsCoarseMeshIsNeverDrawn()
+    {
+        MainWindow w;
+        w.resize(700, 500);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* viewport = w.viewport();
+        viewport->setFrameBudgetMs(strata::render::FrameBudget::kMinBudgetMs);
+        QVERIFY(w.openProject(kBundled));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")) && !viewport->showsCoarseStage(), 120000);
+        QVERIFY(w.openProject(kSphere));
+        QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")) && w.rebuildIndicator()->isHidden(), 120000);
+        QVERIFY(waitForRest(viewport));
+        const QPointF centre(viewport->rect().center());
+        for (int i = 0; i < 12; ++i) { // enough moving frames for the budget to reach its last step
+            QWheelEvent wheel(centre, viewport->mapToGlobal(centre), QPoint(), QPoint(0, i % 2 ? 120 : -120),
+                              Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+            QCoreApplication::sendEvent(viewport, &wheel);
+            QSignalSpy frame(viewport, &strata::ui::TerrainViewport::frameDrawn);
+            QVERIFY(frame.wait(10000));
+            QVERIFY(!viewport->lastFrameQuality().coarseMesh);
+            QCOMPARE(viewport->lastFrameTriangles(), viewport->mesh()->triangleCount());
+        }
     }
 
     // The progressive rebuild in the window, with either mesher: a density edit of the default project is

@@ -60,10 +60,18 @@ TEST(FrameBudget, MovingFramesMeetTheBudgetWhenFullFramesDoNot)
     EXPECT_TRUE(q.coarseMesh) << "the full mesh's vertices alone are over the budget";
     EXPECT_LE(cost(q), budget.budgetMs());
     EXPECT_GE(q.scale, FrameBudget::kMinScale);
-    // As large as the budget allows: one 5 % step more would be over it.
-    FrameQuality larger = q;
-    larger.scale += 0.05f;
-    EXPECT_GT(cost(larger), 0.8 * budget.budgetMs());
+    // Settled inside the hysteresis band (80-100 % of the budget), or at full scale under it.
+    EXPECT_TRUE(cost(q) >= 0.8 * budget.budgetMs() || q.scale == 1.0f) << cost(q) << " ms at " << q.scale;
+}
+
+TEST(FrameBudget, AlwaysFastDrawsTheSameFrameAtRest)
+{
+    // What the viewport compares to decide on a frame at rest: none when it would be the same.
+    FrameBudget budget;
+    budget.setPreference(FrameQualityPreference::AlwaysFast);
+    const FrameQuality moving = budget.next(true);
+    budget.record(moving, 50.0);
+    EXPECT_EQ(budget.next(false), budget.next(true));
 }
 
 TEST(FrameBudget, PixelBoundFramesKeepTheFullMesh)
