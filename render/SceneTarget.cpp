@@ -19,31 +19,35 @@ bool SceneTarget::initialize()
 void SceneTarget::begin(glm::ivec2 size, int samples)
 {
     samples = samples > 1 ? samples : 0; // 0: plain renderbuffers, no multisampling
-    if (size != size_ || samples != samples_ || !framebuffer_) {
-        releaseTargets();
-        size_ = size;
-        samples_ = samples;
-        glGenRenderbuffers(1, &msColour_);
-        glBindRenderbuffer(GL_RENDERBUFFER, msColour_);
+    // Full and reduced frames alternate (moving, then at rest): each keeps its own targets, so that a
+    // switch allocates nothing (fresh pages cost ~10 us per 4 KiB on llvmpipe's VM, ~0.1 s a full target).
+    current_ = samples > 0 ? 0 : 1;
+    Targets& t = targets_[current_];
+    if (size != t.size || samples != t.samples || !t.framebuffer) {
+        releaseTargets(t);
+        t.size = size;
+        t.samples = samples;
+        glGenRenderbuffers(1, &t.msColour);
+        glBindRenderbuffer(GL_RENDERBUFFER, t.msColour);
         glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA16F, size.x, size.y);
-        glGenRenderbuffers(1, &msDepth_);
-        glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
+        glGenRenderbuffers(1, &t.msDepth);
+        glBindRenderbuffer(GL_RENDERBUFFER, t.msDepth);
         glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, size.x, size.y);
-        glGenFramebuffers(1, &msFramebuffer_);
-        glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColour_);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msDepth_);
+        glGenFramebuffers(1, &t.msFramebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, t.msFramebuffer);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, t.msColour);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.msDepth);
 
-        glGenTextures(1, &texture_);
-        glBindTexture(GL_TEXTURE_2D, texture_);
+        glGenTextures(1, &t.texture);
+        glBindTexture(GL_TEXTURE_2D, t.texture);
         glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA16F, size.x, size.y);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glGenFramebuffers(1, &framebuffer_);
-        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
+        glGenFramebuffers(1, &t.framebuffer);
+        glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t.texture, 0);
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, msFramebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, t.msFramebuffer);
     glViewport(0, 0, size.x, size.y);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
@@ -54,9 +58,10 @@ void SceneTarget::begin(glm::ivec2 size, int samples)
 
 void SceneTarget::resolve()
 {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msFramebuffer_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_);
-    glBlitFramebuffer(0, 0, size_.x, size_.y, 0, 0, size_.x, size_.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    const Targets& t = targets_[current_];
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, t.msFramebuffer);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.framebuffer);
+    glBlitFramebuffer(0, 0, t.size.x, t.size.y, 0, 0, t.size.x, t.size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 void SceneTarget::setColourConfig(std::shared_ptr<const ColourConfig> config)
@@ -67,17 +72,18 @@ void SceneTarget::setColourConfig(std::shared_ptr<const ColourConfig> config)
 
 void SceneTarget::present(GLuint framebuffer, const ColourSettings& colour, bool raw, glm::ivec2 display)
 {
-    if (display.x <= 0 || display.y <= 0 || display == size_ || !texture_) {
+    const glm::ivec2 size = targets_[current_].size;
+    if (display.x <= 0 || display.y <= 0 || display == size || !targets_[current_].texture) {
         transform(framebuffer, colour, raw);
         return;
     }
-    if (displaySize_ != size_ || !displayFramebuffer_) {
+    if (displaySize_ != size || !displayFramebuffer_) {
         if (displayFramebuffer_) glDeleteFramebuffers(1, &displayFramebuffer_);
         if (displayTexture_) glDeleteTextures(1, &displayTexture_);
-        displaySize_ = size_;
+        displaySize_ = size;
         glGenTextures(1, &displayTexture_);
         glBindTexture(GL_TEXTURE_2D, displayTexture_);
-        glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, size_.x, size_.y);
+        glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, size.x, size.y);
         // Linear: upscale.frag's bicubic filter is made of bilinear fetches.
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -122,24 +128,25 @@ void SceneTarget::transform(GLuint framebuffer, const ColourSettings& colour, bo
                 colourError_ = ocioPass_.error() + " [" + key + "]; showing the built-in sRGB curve instead";
         }
     }
+    const Targets& t = targets_[current_];
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glViewport(0, 0, size_.x, size_.y);
+    glViewport(0, 0, t.size.x, t.size.y);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
-    if (!displayProgram_.valid() || !texture_) {
+    if (!displayProgram_.valid() || !t.texture) {
         // A visible failure, never a black image: magenta.
         glClearColor(0.8f, 0.0f, 0.8f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
         return;
     }
     if (ocioPass_.valid()) {
-        ocioPass_.draw(texture_, colour.exposure, raw, emptyVao_);
+        ocioPass_.draw(t.texture, colour.exposure, raw, emptyVao_);
         return;
     }
     glUseProgram(displayProgram_.id());
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, texture_);
+    glBindTexture(GL_TEXTURE_2D, t.texture);
     glUniform1i(displayProgram_.uniform("u_scene"), 0);
     glUniform1f(displayProgram_.uniform("u_exposure"), colour.exposure);
     glUniform1i(displayProgram_.uniform("u_raw"), raw ? 1 : 0);
@@ -151,23 +158,30 @@ void SceneTarget::transform(GLuint framebuffer, const ColourSettings& colour, bo
 
 void SceneTarget::read(uint16_t* rgbaHalf)
 {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    const Targets& t = targets_[current_];
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, t.framebuffer);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, size_.x, size_.y, GL_RGBA, GL_HALF_FLOAT, rgbaHalf);
+    glReadPixels(0, 0, t.size.x, t.size.y, GL_RGBA, GL_HALF_FLOAT, rgbaHalf);
+}
+
+void SceneTarget::releaseTargets(Targets& t)
+{
+    if (t.msFramebuffer) glDeleteFramebuffers(1, &t.msFramebuffer);
+    if (t.framebuffer) glDeleteFramebuffers(1, &t.framebuffer);
+    if (t.msColour) glDeleteRenderbuffers(1, &t.msColour);
+    if (t.msDepth) glDeleteRenderbuffers(1, &t.msDepth);
+    if (t.texture) glDeleteTextures(1, &t.texture);
+    t = {};
 }
 
 void SceneTarget::releaseTargets()
 {
-    if (msFramebuffer_) glDeleteFramebuffers(1, &msFramebuffer_);
-    if (framebuffer_) glDeleteFramebuffers(1, &framebuffer_);
-    if (msColour_) glDeleteRenderbuffers(1, &msColour_);
-    if (msDepth_) glDeleteRenderbuffers(1, &msDepth_);
-    if (texture_) glDeleteTextures(1, &texture_);
+    for (Targets& t : targets_) releaseTargets(t);
     if (displayFramebuffer_) glDeleteFramebuffers(1, &displayFramebuffer_);
     if (displayTexture_) glDeleteTextures(1, &displayTexture_);
-    msFramebuffer_ = framebuffer_ = msColour_ = msDepth_ = texture_ = 0;
     displayFramebuffer_ = displayTexture_ = 0;
-    size_ = displaySize_ = {0, 0};
+    displaySize_ = {0, 0};
+    current_ = 0;
 }
 
 void SceneTarget::release()

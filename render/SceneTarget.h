@@ -36,7 +36,8 @@ public:
     void read(uint16_t* rgbaHalf);
     void release();
 
-    glm::ivec2 size() const { return size_; }
+    // The last begin()'s size.
+    glm::ivec2 size() const { return targets_[current_].size; }
     const std::string& error() const { return error_; }
     // A vertex array with no attributes, for full-screen passes.
     GLuint emptyVertexArray() const { return emptyVao_; }
@@ -44,6 +45,13 @@ public:
     static constexpr int kSamples = 4;
 
 private:
+    struct Targets {
+        GLuint msFramebuffer = 0, msColour = 0, msDepth = 0; // drawn into (multisampled or not)
+        GLuint framebuffer = 0, texture = 0;                 // resolved into, read by present()
+        glm::ivec2 size{0, 0};
+        int samples = -1;
+    };
+    void releaseTargets(Targets& t);
     void releaseTargets();
     // The view transform of the scene into `framebuffer` at the scene's size.
     void transform(GLuint framebuffer, const ColourSettings& colour, bool raw);
@@ -55,12 +63,11 @@ private:
     OcioDisplayPass ocioPass_;
     std::string colourError_, error_;
     GLuint emptyVao_ = 0;
-    GLuint msFramebuffer_ = 0, msColour_ = 0, msDepth_ = 0;
-    GLuint framebuffer_ = 0, texture_ = 0;
+    Targets targets_[2]; // multisampled frames' and the others' (the frame budget's reduced ones)
+    int current_ = 0;    // the last begin()'s
     // A reduced frame after the view transform, before upscaling (RGBA8, the scene's size).
     GLuint displayFramebuffer_ = 0, displayTexture_ = 0;
-    glm::ivec2 size_{0, 0}, displaySize_{0, 0};
-    int samples_ = kSamples;
+    glm::ivec2 displaySize_{0, 0};
 };
 
 } // namespace strata::render
