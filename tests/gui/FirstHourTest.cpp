@@ -387,6 +387,9 @@ private Q_SLOTS:
         QVERIFY(w.openProject(kSphere));
         QTRY_VERIFY_WITH_TIMEOUT(w.meshStatus().contains(QLatin1String("AO")), 60000);
         QTRY_VERIFY_WITH_TIMEOUT(!w.textureStatus().isEmpty(), 30000);
+        // Its textures' first frame is the full one (the frames before them fit the budget), and measured:
+        // from then on the budget knows what a full frame of this project costs.
+        QVERIFY(waitForRest(w.viewport()));
 
         QElapsedTimer clock;
         qint64 last = 0, longest = 0;
