@@ -38,7 +38,11 @@ TerrainViewport::TerrainViewport(QWidget* parent)
     , gpu_(std::make_unique<render::GpuTerrainMesher>())
     , gpuTimer_(new QTimer(this))
     , restTimer_(new QTimer(this))
+    , repaintTimer_(new QTimer(this))
 {
+    repaintTimer_->setSingleShot(true);
+    repaintTimer_->setInterval(0);
+    connect(repaintTimer_, &QTimer::timeout, this, qOverload<>(&TerrainViewport::update));
     restTimer_->setSingleShot(true);
     restTimer_->setInterval(render::FrameBudget::kRestMs);
     connect(restTimer_, &QTimer::timeout, this, &TerrainViewport::rested);
@@ -152,8 +156,7 @@ void TerrainViewport::paintGL()
         materials_->setPaneImages(materialImages_);
         materialImagesDirty_ = false;
     }
-    QElapsedTimer timer;
-    timer.start();
+    frameClock_.start();
     const qreal dpr = devicePixelRatioF();
     const glm::ivec2 display(int(width() * dpr), int(height() * dpr));
     render::FrameBudget& budget = budgets_[mode_ == ViewMode::Materials ? 1 : 0];
@@ -186,8 +189,12 @@ void TerrainViewport::paintGL()
     // The budget needs what the frame cost with the GPU idle; issuing it is only part of that (llvmpipe
     // and hardware drivers both defer the work).
     glFinish();
-    lastFrameMs_ = double(timer.nsecsElapsed()) / 1e6;
-    budget.record(quality, lastFrameMs_);
+    lastFrameMs_ = double(frameClock_.nsecsElapsed()) / 1e6;
+    // The budget is what the GUI thread is held for: the frame, then Qt putting it in the window, which
+    // happens after paintGL returns (about 30 ms on llvmpipe under Xvfb). A zero timer measures both.
+    QTimer::singleShot(0, this, [this, quality, mode = mode_] {
+        budgets_[mode == ViewMode::Materials ? 1 : 0].record(quality, double(frameClock_.nsecsElapsed()) / 1e6);
+    });
     lastQuality_ = quality;
     lastTriangles_ = renderer_->triangleCount(quality);
     lastSceneSize_ = mode_ == ViewMode::Materials ? materials_->sceneSize() : renderer_->sceneSize();
@@ -212,7 +219,10 @@ void TerrainViewport::changed()
 {
     moving_ = true;
     restTimer_->start();
-    update();
+    // Through a zero timer, not update() at once: a repaint request is a posted event, which Qt serves
+    // before timers and input, so a change arriving during a frame (the next mesh stage, the next edit)
+    // would draw the next frame straight after it, holding the event loop for two frames.
+    if (!repaintTimer_->isActive()) repaintTimer_->start();
 }
 
 void TerrainViewport::rested()

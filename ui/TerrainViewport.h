@@ -18,6 +18,7 @@
 #include "TerrainTextures.h"
 
 #include <QOpenGLWidget>
+#include <QElapsedTimer>
 #include <QTimer>
 
 #include <glm/vec3.hpp>
@@ -196,6 +197,8 @@ private:
     size_t lastTriangles_ = 0;
     glm::ivec2 lastSceneSize_{0, 0};
     QTimer* restTimer_ = nullptr;
+    QTimer* repaintTimer_ = nullptr; // changes repaint once the event loop has come round
+    QElapsedTimer frameClock_;       // since the last frame began
     bool moving_ = false;      // changed within the rest time
     bool interacting_ = false; // a dock's gesture is open
     bool building_ = false;    // a CPU rebuild is under way
