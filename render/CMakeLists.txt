@@ -9,6 +9,7 @@ add_library(strata_render STATIC
   LabelText.cpp
   MaterialRenderer.cpp
   MesherChoice.cpp
+  MipChain.cpp
   TerrainRenderer.cpp
   OcioDisplayPass.cpp
   OffscreenRender.cpp

@@ -1,6 +1,7 @@
 #include "TextureUpload.h"
 
 #include "GlDriver.h"
+#include "MipChain.h"
 #include "TextureReduction.h"
 
 #include <algorithm>
@@ -80,7 +81,16 @@ GpuTexture uploadTexture(const TextureImage& source)
         const GLint grey[] = {GL_RED, GL_RED, GL_RED, image.channels == 2 ? GL_GREEN : GL_ONE};
         glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, grey);
     }
-    glGenerateMipmap(GL_TEXTURE_2D);
+    if (std::max(image.width, image.height) <= kCpuMipMaxSide) {
+        int w = image.width, h = image.height;
+        std::vector<float> level = halveLevel(image.pixels.data(), w, h, image.channels, true, w, h);
+        for (int l = 1; l < t.levels; ++l) {
+            glTexSubImage2D(GL_TEXTURE_2D, l, 0, 0, w, h, formats[image.channels - 1], GL_FLOAT, level.data());
+            if (l + 1 < t.levels) level = halveLevel(level.data(), w, h, image.channels, false, w, h);
+        }
+    } else {
+        glGenerateMipmap(GL_TEXTURE_2D);
+    }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);

@@ -43,7 +43,7 @@ if(STRATA_BUILD_BENCH)
 endif()
 
 # render's shader plumbing that needs no GL context.
-add_executable(strata_render_tests render/ShaderSourceTest.cpp render/FrameBudgetTest.cpp)
+add_executable(strata_render_tests render/ShaderSourceTest.cpp render/FrameBudgetTest.cpp render/MipChainTest.cpp)
 target_link_libraries(strata_render_tests PRIVATE strata_render GTest::gtest GTest::gtest_main)
 gtest_discover_tests(strata_render_tests DISCOVERY_TIMEOUT 60)
 
