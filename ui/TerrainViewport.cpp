@@ -538,6 +538,11 @@ void TerrainViewport::mousePressEvent(QMouseEvent* e)
 
 void TerrainViewport::mouseMoveEvent(QMouseEvent* e)
 {
+    if (drag_ != Drag::None && e->buttons() == Qt::NoButton) {
+        // The release went elsewhere (a dialog took the mouse): the drag is over, or its gesture would stay
+        // open and every frame reduced.
+        mouseReleaseEvent(e);
+    }
     if (drag_ == Drag::None) {
         // The split line says it can be dragged.
         setCursor(nearWipeLine(e->position()) ? Qt::SplitHCursor : Qt::ArrowCursor);

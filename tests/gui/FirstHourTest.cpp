@@ -482,6 +482,19 @@ private Q_SLOTS:
         QVERIFY2(w.findChild<QLabel*>(QStringLiteral("viewportOverlay"))->text().contains(QLatin1String("reduced")),
                  "the overlay says the frame is reduced");
 
+        // A release that went elsewhere (a dialog took the mouse) ends the drag at the next move without
+        // buttons: the frames rest again.
+        QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, centre);
+        {
+            const QPointF at = centre + QPointF(20.0, 0.0);
+            QMouseEvent drag(QEvent::MouseMove, at, viewport->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                             Qt::NoModifier);
+            QCoreApplication::sendEvent(viewport, &drag);
+            QMouseEvent hover(QEvent::MouseMove, at, viewport->mapToGlobal(at), Qt::NoButton, Qt::NoButton,
+                              Qt::NoModifier);
+            QCoreApplication::sendEvent(viewport, &hover);
+        }
+
         // At rest: the full frame, once (the drag's last move may still be drawn before it).
         QList<strata::render::FrameQuality> after;
         connect(viewport, &strata::ui::TerrainViewport::frameDrawn, this,
