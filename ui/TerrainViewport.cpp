@@ -160,10 +160,8 @@ void TerrainViewport::paintGL()
     const qreal dpr = devicePixelRatioF();
     const glm::ivec2 display(int(width() * dpr), int(height() * dpr));
     render::FrameBudget& budget = budgets_[mode_ == ViewMode::Materials ? 1 : 0];
-    render::FrameQuality quality =
-        budget.next(moving_ || drag_ != Drag::None || interacting_ || building_ || gpuStagesPending());
-    // What is drawn, as the budget must learn it: the coarse mesh only where there is one.
-    quality.coarseMesh = quality.coarseMesh && mode_ == ViewMode::Terrain && renderer_->hasCoarseMesh();
+    const render::FrameQuality quality =
+        drawable(budget.next(moving_ || drag_ != Drag::None || interacting_ || building_ || gpuStagesPending()));
     const glm::ivec2 scene = render::sceneSize(display, quality.scale);
     std::string colourProblemText;
     if (mode_ == ViewMode::Materials) {
@@ -192,20 +190,26 @@ void TerrainViewport::paintGL()
     lastFrameMs_ = double(frameClock_.nsecsElapsed()) / 1e6;
     // The budget is what the GUI thread is held for: the frame, then Qt putting it in the window, which
     // happens after paintGL returns (about 30 ms on llvmpipe under Xvfb). A zero timer measures both.
-    QTimer::singleShot(0, this, [this, quality, mode = mode_] {
-        budgets_[mode == ViewMode::Materials ? 1 : 0].record(quality, double(frameClock_.nsecsElapsed()) / 1e6);
+    QTimer::singleShot(0, this, [this, quality, mode = mode_, clock = frameClock_] {
+        budgets_[mode == ViewMode::Materials ? 1 : 0].record(quality, double(clock.nsecsElapsed()) / 1e6);
     });
     lastQuality_ = quality;
     lastTriangles_ = renderer_->triangleCount(quality);
     lastSceneSize_ = mode_ == ViewMode::Materials ? materials_->sceneSize() : renderer_->sceneSize();
     // The frame at rest follows this one, when it is another (Always Fast draws the same: no loop).
-    if (quality != budget.next(false)) restTimer_->start();
+    if (quality != drawable(budget.next(false))) restTimer_->start();
     Q_EMIT frameDrawn();
     const QString colourError = QString::fromStdString(colourProblemText);
     if (colourError != lastColourError_) {
         lastColourError_ = colourError;
         Q_EMIT colourProblem(colourError); // empty: it is solved
     }
+}
+
+render::FrameQuality TerrainViewport::drawable(render::FrameQuality quality) const
+{
+    quality.coarseMesh = quality.coarseMesh && mode_ == ViewMode::Terrain && renderer_->hasCoarseMesh();
+    return quality;
 }
 
 void TerrainViewport::resizeGL(int, int)
@@ -231,7 +235,7 @@ void TerrainViewport::rested()
     if (drag_ != Drag::None || interacting_ || building_ || gpuStagesPending()) return;
     moving_ = false;
     const render::FrameBudget& budget = budgets_[mode_ == ViewMode::Materials ? 1 : 0];
-    if (budget.next(false) != lastQuality_) update(); // the frame at rest, once; nothing when it is on screen
+    if (drawable(budget.next(false)) != lastQuality_) update(); // the frame at rest, once; none if on screen
 }
 
 void TerrainViewport::setInteracting(bool interacting)

@@ -146,6 +146,9 @@ private:
     // Something on screen changed: draw it, within the frame budget until things rest.
     void changed();
     void rested();
+    // `quality` as this viewport can draw it (and as the budget must learn it): the coarse mesh only in
+    // the terrain view and where there is one.
+    render::FrameQuality drawable(render::FrameQuality quality) const;
     void stepGpuMesher();
     void changeCamera(const CameraSettings& c);
     // The drawn view's camera: the terrain's or the material view's.

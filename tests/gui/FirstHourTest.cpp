@@ -554,6 +554,16 @@ private Q_SLOTS:
             QVERIFY(!viewport->lastFrameQuality().coarseMesh);
             QCOMPARE(viewport->lastFrameTriangles(), viewport->mesh()->triangleCount());
         }
+        // Always Fast asks for the coarse mesh there is not: the frame at rest is the one on screen, and
+        // nothing is redrawn.
+        w.findChild<QAction*>(QStringLiteral("actionQualityFast"))->trigger();
+        QVERIFY(waitForRest(viewport, false));
+        {
+            QSignalSpy idle(viewport, &strata::ui::TerrainViewport::frameDrawn);
+            QTest::qWait(4 * strata::render::FrameBudget::kRestMs);
+            QCOMPARE(idle.count(), 0);
+        }
+        w.findChild<QAction*>(QStringLiteral("actionQualityAuto"))->trigger();
     }
 
     // The progressive rebuild in the window, with either mesher: a density edit of the default project is
