@@ -72,11 +72,11 @@ void FrameBudget::record(const FrameQuality& drawn, double ms)
         if (ms <= budgetMs_) coarse_ = false; // full frames fit again (a smaller mesh, a smaller window)
         // Before any fast frame, guess as if every cost scaled with the pixels; the first fast frame
         // corrects it.
-        if (fastMs_ < 0.0) fastScale_ = std::clamp(float(std::sqrt(budgetMs_ / ms)), kMinScale, 1.0f);
+        if (!fastMeasured_) fastScale_ = std::clamp(float(std::sqrt(budgetMs_ / ms)), kMinScale, 1.0f);
         return;
     }
     if (drawn.samples != 1 || drawn.layerCap != kFastLayerCap) return; // not one of this budget's frames
-    fastMs_ = ms;
+    fastMeasured_ = true;
     // The pixels are not the problem any more: fewer vertices are the next step. The scale then rises
     // again as far as the budget allows.
     if (ms > budgetMs_ && drawn.scale <= kMinScale && !drawn.coarseMesh) coarse_ = true;

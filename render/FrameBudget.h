@@ -49,7 +49,7 @@ private:
     double budgetMs_ = kDefaultBudgetMs;
     FrameQualityPreference preference_ = FrameQualityPreference::Auto;
     double fullMs_ = -1.0;
-    double fastMs_ = -1.0;
+    bool fastMeasured_ = false; // a fast frame has been drawn: its cost, not a guess, sets the scale
     float fastScale_ = 0.5f; // adapted from each fast frame's cost
     bool coarse_ = false;    // the smallest scale alone was over the budget
 };
