@@ -25,7 +25,12 @@ FrameQualityPreference storedPreference()
 void addViewportQualityMenu(QMenu* view, TerrainViewport* viewport)
 {
     viewport->setFramePreference(storedPreference());
-    viewport->setFrameBudgetMs(QSettings().value(kBudgetKey, FrameBudget::kDefaultBudgetMs).toDouble());
+    // A stored budget that is not a number of milliseconds in range (edited by hand) is the default's.
+    bool ok = false;
+    const double ms = QSettings().value(kBudgetKey, FrameBudget::kDefaultBudgetMs).toDouble(&ok);
+    viewport->setFrameBudgetMs(ok && ms >= FrameBudget::kMinBudgetMs && ms <= FrameBudget::kMaxBudgetMs
+                                   ? ms
+                                   : FrameBudget::kDefaultBudgetMs);
 
     QMenu* menu = view->addMenu(QObject::tr("Viewport &Quality"));
     auto* group = new QActionGroup(menu);
