@@ -26,10 +26,10 @@ void addViewportQualityMenu(QMenu* view, TerrainViewport* viewport)
 {
     viewport->setFramePreference(storedPreference());
     // A stored budget that is not a number of milliseconds in range (edited by hand) is the default's.
-    bool ok = false;
-    const double ms = QSettings().value(kBudgetKey, FrameBudget::kDefaultBudgetMs).toDouble(&ok);
-    viewport->setFrameBudgetMs(ok && ms >= FrameBudget::kMinBudgetMs && ms <= FrameBudget::kMaxBudgetMs
-                                   ? ms
+    bool isNumber = false;
+    const double stored = QSettings().value(kBudgetKey, FrameBudget::kDefaultBudgetMs).toDouble(&isNumber);
+    viewport->setFrameBudgetMs(isNumber && stored >= FrameBudget::kMinBudgetMs && stored <= FrameBudget::kMaxBudgetMs
+                                   ? stored
                                    : FrameBudget::kDefaultBudgetMs);
 
     QMenu* menu = view->addMenu(QObject::tr("Viewport &Quality"));
