@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 
 namespace strata::render {
 
@@ -208,28 +209,109 @@ std::vector<Label> MaterialRenderer::labelsOf(const MaterialFrame& f,
 
 void MaterialRenderer::renderScene(const MaterialFrame& f)
 {
-    const glm::ivec4 tile = f.tile.z > 0 ? f.tile : glm::ivec4(0, 0, f.width, f.height);
-    target_.begin({tile.z, tile.w}, f.quality.antialiasing);
-    for (auto& [key, buffers] : shapes_) buffers.used = false;
-
-    const std::vector<glm::ivec4> rects = materialPaneRects(int(f.panes.size()), f.width, f.height, f.wipe);
-    // Scissor rectangles in the tile's pixels: each pane's rectangle, or in a wipe each side of the line.
-    auto inTile = [&](glm::ivec4 r) {
-        const int x0 = std::max(r.x, tile.x), y0 = std::max(r.y, tile.y);
-        const int x1 = std::min(r.x + r.z, tile.x + tile.z), y1 = std::min(r.y + r.w, tile.y + tile.w);
-        return glm::ivec4(x0 - tile.x, y0 - tile.y, x1 - x0, y1 - y0);
-    };
-    const int lineX = wipeLineX(f.wipePosition, f.width);
-    for (size_t i = 0; i < rects.size(); ++i) {
-        glm::ivec4 visible = rects[i];
-        if (f.wipe)
-            visible =
-                i == 0 ? glm::ivec4(0, 0, lineX, f.height) : glm::ivec4(lineX, 0, f.width - lineX, f.height);
-        drawPane(f, i, rects[i], tile, inTile(visible));
+    beginScene(f, std::numeric_limits<size_t>::max());
+    while (renderStep()) {
     }
+}
+
+glm::ivec4 MaterialRenderer::inTile(const glm::ivec4& r) const
+{
+    const glm::ivec4& tile = steps_.tile;
+    const int x0 = std::max(r.x, tile.x), y0 = std::max(r.y, tile.y);
+    const int x1 = std::min(r.x + r.z, tile.x + tile.z), y1 = std::min(r.y + r.w, tile.y + tile.w);
+    return glm::ivec4(x0 - tile.x, y0 - tile.y, x1 - x0, y1 - y0);
+}
+
+void MaterialRenderer::beginScene(const MaterialFrame& f, size_t pixelsPerStep)
+{
+    steps_ = {};
+    Steps& s = steps_;
+    s.frame = f;
+    s.tile = f.tile.z > 0 ? f.tile : glm::ivec4(0, 0, f.width, f.height);
+    s.rects = materialPaneRects(int(f.panes.size()), f.width, f.height, f.wipe);
+    const bool whole = pixelsPerStep == std::numeric_limits<size_t>::max();
+    s.resolveBands = whole ? 1 : kResolveBands;
+    // What each pane shows: its rectangle, or in a wipe its side of the line; cut into bands of rows.
+    const int lineX = wipeLineX(f.wipePosition, f.width);
+    for (size_t i = 0; i < s.rects.size(); ++i) {
+        glm::ivec4 visible = s.rects[i];
+        if (f.wipe)
+            visible = i == 0 ? glm::ivec4(0, 0, lineX, f.height) : glm::ivec4(lineX, 0, f.width - lineX, f.height);
+        const glm::ivec4 scissor = inTile(visible);
+        if (scissor.z <= 0 || scissor.w <= 0) continue;
+        if (whole) {
+            s.bands.push_back({i, scissor});
+            continue;
+        }
+        // Band edges on whole rows of the rasteriser's tiles, where a band allows it (llvmpipe bins in
+        // 64-pixel tiles: a tile cut by two bands is set up twice).
+        int rows = int(std::clamp<size_t>(pixelsPerStep / size_t(scissor.z), 1, size_t(scissor.w)));
+        if (rows >= kBandAlignment) rows -= rows % kBandAlignment;
+        const int top = scissor.y + scissor.w;
+        for (int y = scissor.y; y < top;) {
+            int next = std::min(y + rows, top);
+            if (rows >= kBandAlignment && next < top) next -= next % kBandAlignment;
+            if (next <= y) next = std::min(y + rows, top);
+            s.bands.push_back({i, glm::ivec4(scissor.x, y, scissor.z, next - y)});
+            y = next;
+        }
+    }
+    s.phase = Steps::Phase::Panes;
+}
+
+bool MaterialRenderer::renderStep()
+{
+    Steps& s = steps_;
+    switch (s.phase) {
+    case Steps::Phase::Panes:
+        if (s.bandsDrawn == 0) {
+            // The first step: the target, cleared (no pane at all leaves it black).
+            target_.begin({s.tile.z, s.tile.w}, s.frame.quality.antialiasing);
+            for (auto& [key, buffers] : shapes_) buffers.used = false;
+        } else {
+            target_.resume();
+        }
+        if (s.bandsDrawn < s.bands.size()) {
+            const Band& band = s.bands[s.bandsDrawn++];
+            drawPane(s.frame, band.pane, s.rects[band.pane], s.tile, band.scissor);
+        }
+        if (s.bandsDrawn >= s.bands.size()) s.phase = Steps::Phase::Resolve;
+        return true;
+    case Steps::Phase::Resolve:
+        resolveStep();
+        return true;
+    case Steps::Phase::Overlay:
+        overlayStep();
+        return true;
+    case Steps::Phase::Done:
+        break;
+    }
+    return false;
+}
+
+void MaterialRenderer::resolveStep()
+{
+    Steps& s = steps_;
+    // The edge filter reads the whole scene: each band is what the whole pass writes there.
+    const bool banded = s.resolveBands > 1;
+    if (banded) {
+        const glm::ivec2 size = target_.size();
+        const int y0 = size.y * s.resolvedBands / s.resolveBands, y1 = size.y * (s.resolvedBands + 1) / s.resolveBands;
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, y0, size.x, y1 - y0);
+    }
+    target_.resolve();
+    if (banded) glDisable(GL_SCISSOR_TEST);
+    if (++s.resolvedBands >= s.resolveBands) s.phase = Steps::Phase::Overlay;
+}
+
+void MaterialRenderer::overlayStep()
+{
+    const Steps& st = steps_;
+    const MaterialFrame& f = st.frame;
+    const std::vector<glm::ivec4>& rects = st.rects;
     // The rules, the wipe line and the labels are drawn after the antialiasing, pixel-aligned: the edge
     // filter would soften the text, and blend neighbouring panes across their borders.
-    target_.resolve();
     target_.bindResolved();
     if (!f.wipe && rects.size() > 1) {
         // Thin dark rules between panes, so neighbouring backdrops do not run into each other.
@@ -251,6 +333,7 @@ void MaterialRenderer::renderScene(const MaterialFrame& f)
     if (f.wipe) {
         // The split line, with a grip in its middle where the viewport lets it be dragged.
         const int scale = labelScale(f.height);
+        const int lineX = wipeLineX(f.wipePosition, f.width);
         glEnable(GL_SCISSOR_TEST);
         glClearColor(2.0f, 2.0f, 2.0f, 1.0f);
         for (const glm::ivec4 r :
@@ -264,7 +347,7 @@ void MaterialRenderer::renderScene(const MaterialFrame& f)
         glDisable(GL_SCISSOR_TEST);
         glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     }
-    if (f.labels) labels_.draw(labelsOf(f, rects), tile, labelScale(f.height));
+    if (f.labels) labels_.draw(labelsOf(f, rects), st.tile, labelScale(f.height));
 
     // Shapes no pane used this frame (an edited tiling) are freed.
     for (auto it = shapes_.begin(); it != shapes_.end();) {
@@ -277,6 +360,7 @@ void MaterialRenderer::renderScene(const MaterialFrame& f)
         glDeleteBuffers(1, &it->second.indices);
         it = shapes_.erase(it);
     }
+    steps_.phase = Steps::Phase::Done;
 }
 
 void MaterialRenderer::release()

@@ -1,5 +1,7 @@
 #include "RestFrame.h"
 
+#include "MaterialRenderer.h"
+#include "SteppedScene.h"
 #include "TerrainRenderer.h"
 
 #include <epoxy/gl.h>
@@ -10,17 +12,30 @@ namespace strata::render {
 
 using Clock = std::chrono::steady_clock;
 
-void RestFrame::start(const PreviewFrame& frame, const ColourSettings& colour)
+void RestFrame::start(TerrainRenderer& renderer, const PreviewFrame& frame, const ColourSettings& colour)
 {
     cancel();
+    renderer.beginScene(frame, kTrianglesPerStep);
+    started(renderer, {frame.width, frame.height}, colour);
+}
+
+void RestFrame::start(MaterialRenderer& renderer, const MaterialFrame& frame, const ColourSettings& colour)
+{
+    cancel();
+    renderer.beginScene(frame, kPixelsPerStep);
+    started(renderer, {frame.width, frame.height}, colour);
+}
+
+void RestFrame::started(SteppedScene& scene, glm::ivec2 size, const ColourSettings& colour)
+{
     dropFence();
+    scene_ = &scene;
     colour_ = colour;
-    size_ = {frame.width, frame.height};
+    size_ = size;
     allocate(size_);
     costMs_ = longestIssueMs_ = 0.0;
     steps_ = 0;
     presentedBands_ = 0;
-    renderer_.beginScene(frame, kTrianglesPerStep);
     state_ = State::Drawing;
 }
 
@@ -56,14 +71,14 @@ bool RestFrame::advance()
         return true;
     }
     const Clock::time_point began = Clock::now();
-    if (state_ == State::Drawing && !renderer_.renderStep()) state_ = State::Presenting;
+    if (state_ == State::Drawing && !scene_->renderStep()) state_ = State::Presenting;
     if (state_ == State::Presenting) {
         // The scene is resolved: the view transform into the frame's own target (the window shows the
         // last frame until presentTo()), a band of rows a step as the resolve.
         const int y0 = size_.y * presentedBands_ / kPresentBands, y1 = size_.y * (presentedBands_ + 1) / kPresentBands;
         glEnable(GL_SCISSOR_TEST);
         glScissor(0, y0, size_.x, y1 - y0);
-        renderer_.present(framebuffer_, colour_);
+        scene_->presentScene(framebuffer_, colour_);
         glDisable(GL_SCISSOR_TEST);
         ++presentedBands_;
     }

@@ -1,8 +1,9 @@
 #pragma once
 // The viewport's full-quality frame at rest, drawn without holding the GUI thread (issue 17). On llvmpipe
-// that frame takes 0.6-1.4 s; drawn whole in paintGL it blocked input for all of it. Here it is issued in
-// steps of bounded work (TerrainRenderer::beginScene/renderStep: at most kTrianglesPerStep triangles of the
-// shadow map's or the scene's pass, or one full-screen pass), one step per call of advance(), into the
+// the terrain's takes 0.6-1.4 s and the material view's 130-300 ms; drawn whole in paintGL they blocked
+// input for all of it. Here the frame is issued in steps of bounded work (SteppedScene.h; the terrain: at
+// most kTrianglesPerStep triangles of the shadow map's or the scene's pass, or one full-screen pass; the
+// material view: at most kPixelsPerStep pixels of a pane), one step per call of advance(), into the
 // renderer's own targets and then an offscreen display target: the window keeps showing the last frame
 // until the whole frame is done, and presentTo() copies it in at once (never a half-drawn frame).
 //
@@ -15,6 +16,7 @@
 //
 // GL-free header; every call with the renderer's context current.
 
+#include "MaterialFrame.h"
 #include "PreviewFrame.h"
 #include "ProjectSettings.h"
 
@@ -25,6 +27,8 @@
 
 namespace strata::render {
 
+class MaterialRenderer;
+class SteppedScene;
 class TerrainRenderer;
 
 class RestFrame {
@@ -33,14 +37,19 @@ public:
     // of the default terrain (~442 k triangles), so that each step's rasterising stays well inside the frame
     // budget as well.
     static constexpr size_t kTrianglesPerStep = 32768;
+    // Pixels of a material pane a step shades at most: the parallax occlusion march with its
+    // self-shadowing costs ~0.3 us a pixel on llvmpipe (the 2-core VM), so a step is ~20 ms of
+    // rasterising; the default window's view is ~10 steps.
+    static constexpr size_t kPixelsPerStep = 131072;
 
-    explicit RestFrame(TerrainRenderer& renderer) : renderer_(renderer) {}
+    RestFrame() = default;
     RestFrame(const RestFrame&) = delete;
     RestFrame& operator=(const RestFrame&) = delete;
 
-    // Begins drawing `frame` (its width and height: the display's; full quality), to be presented through
-    // `colour`; a frame in progress is dropped.
-    void start(const PreviewFrame& frame, const ColourSettings& colour);
+    // Begins drawing `frame` with `renderer` (its width and height: the display's; full quality), to be
+    // presented through `colour`; a frame in progress is dropped. The renderer must outlive the steps.
+    void start(TerrainRenderer& renderer, const PreviewFrame& frame, const ColourSettings& colour);
+    void start(MaterialRenderer& renderer, const MaterialFrame& frame, const ColourSettings& colour);
     // Issues the next step once the last one's GPU work is done (a poll, no wait); true once the whole frame
     // is done and presentTo() may show it.
     bool advance();
@@ -69,12 +78,14 @@ private:
     void dropFence();
     void issued(std::chrono::steady_clock::time_point began);
     void allocate(glm::ivec2 size);
+    // Begins the steps of `scene`, begun by its own beginScene().
+    void started(SteppedScene& scene, glm::ivec2 size, const ColourSettings& colour);
 
     // The view transform's bands (rows), one a step: a full-screen pass rasterised at once would hold a
     // window composition queued behind it for all of it.
     static constexpr int kPresentBands = 4;
 
-    TerrainRenderer& renderer_;
+    SteppedScene* scene_ = nullptr; // the frame's renderer, while it is drawn
     State state_ = State::Idle;
     ColourSettings colour_;
     glm::ivec2 size_{0, 0};

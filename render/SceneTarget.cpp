@@ -48,6 +48,16 @@ void SceneTarget::begin(glm::ivec2 size, Antialiasing antialiasing)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
+void SceneTarget::resume()
+{
+    const Targets& t = targets_[current_];
+    glBindFramebuffer(GL_FRAMEBUFFER, t.msFramebuffer);
+    glViewport(0, 0, t.size.x, t.size.y);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+}
+
 void SceneTarget::allocate(Targets& t, glm::ivec2 size, Antialiasing antialiasing)
 {
     releaseTargets(t);

@@ -29,6 +29,9 @@ public:
     // Binds the target at `size` for `antialiasing` (reallocated when the size changes), viewport set and
     // cleared.
     void begin(glm::ivec2 size, Antialiasing antialiasing = Antialiasing::Auto);
+    // Binds the target begun last again, as begin() left it but not cleared: the next step of a scene drawn
+    // in steps, after whatever was drawn between them.
+    void resume();
     // Resolves the samples, or runs the edge filter, into the texture present() reads.
     void resolve();
     // Binds the resolved texture's framebuffer at the scene's size, for what is drawn over the scene after

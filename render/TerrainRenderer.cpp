@@ -369,10 +369,6 @@ void TerrainRenderer::sceneStep()
         s.sceneBegun = true;
         target_.begin({tile.z, tile.w}, f.quality.antialiasing);
         lastDebug_ = f.debug;
-        GLint framebuffer = 0;
-        glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
-        glGetIntegerv(GL_VIEWPORT, &s.sceneViewport.x);
-        s.sceneFramebuffer = unsigned(framebuffer);
         glDisable(GL_DEPTH_TEST);
         glUseProgram(backgroundProgram_.id());
         glUniform4f(backgroundProgram_.uniform("u_ndcRect"), lo.x, lo.y, hi.x, hi.y);
@@ -390,8 +386,7 @@ void TerrainRenderer::sceneStep()
         s.viewProjection = toTile * OrbitCamera::projection(f.camera, aspect, far * 1e-4f, far) *
                            OrbitCamera::view(f.camera);
     } else {
-        glBindFramebuffer(GL_FRAMEBUFFER, s.sceneFramebuffer);
-        glViewport(s.sceneViewport.x, s.sceneViewport.y, s.sceneViewport.z, s.sceneViewport.w);
+        target_.resume();
     }
     if (s.sceneDrawn < total) {
         glEnable(GL_DEPTH_TEST);

@@ -18,6 +18,7 @@
 #include "RenderStatus.h"
 #include "SceneTarget.h"
 #include "ShaderProgram.h"
+#include "SteppedScene.h"
 #include "SunShadowMap.h"
 #include "TerrainTextures.h"
 #include "TextureUpload.h"
@@ -34,7 +35,7 @@ namespace strata::render {
 
 class GpuTerrainMesher;
 
-class TerrainRenderer {
+class TerrainRenderer final : public SteppedScene {
 public:
     ~TerrainRenderer();
 
@@ -67,7 +68,7 @@ public:
     // renderScene(), present()) ends the steps: begin again.
     void beginScene(const PreviewFrame& frame, size_t trianglesPerStep);
     // Issues the next step; false when there was none left (the scene is resolved, present() may follow).
-    bool renderStep();
+    bool renderStep() override;
     // How many times the sun's shadow map was drawn (its first step), since initialize().
     uint64_t shadowMapDraws() const { return shadowMapDraws_; }
     // The OCIO config whose display/view transforms present() applies; without one (or when the
@@ -81,6 +82,7 @@ public:
     // scene into `framebuffer`, at its origin, the tile's size; or upscaled to `display` when the scene
     // was drawn smaller (FrameQuality::scale).
     void present(unsigned framebuffer, const ColourSettings& colour, glm::ivec2 display = {0, 0});
+    void presentScene(unsigned framebuffer, const ColourSettings& colour) override { present(framebuffer, colour); }
     // Failed, naming the display/view, when the last present() fell back to the built-in curve.
     const Status& colourStatus() const { return target_.colourStatus(); }
     // The last scene's scene-linear pixels, RGBA half floats, rows bottom-up.
@@ -132,8 +134,6 @@ private:
         unsigned shadowFramebuffer = 0, shadowProgram = 0;
         glm::ivec4 shadowViewport{0};
         float shadowOffsetFactor = 0.0f, shadowOffsetUnits = 0.0f;
-        unsigned sceneFramebuffer = 0;
-        glm::ivec4 sceneViewport{0};
     };
     void shadowStep();
     void sceneStep();

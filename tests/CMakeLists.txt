@@ -152,7 +152,7 @@ strata_headless_test(strata_antialiasing_tests render/AntialiasingTest.cpp strat
 
 # The terrain's scene in steps (the viewport's frame at rest) against the scene drawn whole; the shadow map's
 # redraws.
-strata_headless_test(strata_stepped_scene_tests render/SteppedSceneTest.cpp strata_render)
+strata_headless_test(strata_stepped_scene_tests render/SteppedSceneTest.cpp strata_render strata_image)
 
 # GPU marching cubes against the CPU mesher, headless (llvmpipe here).
 strata_headless_test(strata_gpu_terrain_tests render/GpuTerrainTest.cpp strata_render)

@@ -32,7 +32,7 @@ TerrainViewport::TerrainViewport(QWidget* parent)
     : QOpenGLWidget(parent)
     , renderer_(std::make_unique<render::TerrainRenderer>())
     , materials_(std::make_unique<render::MaterialRenderer>())
-    , rest_(std::make_unique<render::RestFrame>(*renderer_))
+    , rest_(std::make_unique<render::RestFrame>())
     , restTimer_(new QTimer(this))
     , repaintTimer_(new QTimer(this))
     , stepTimer_(new QTimer(this))
@@ -148,7 +148,7 @@ void TerrainViewport::paintGL()
         }
         lastQuality_ = restQuality_;
         lastTriangles_ = renderer_->triangleCount(restQuality_);
-        lastSceneSize_ = renderer_->sceneSize();
+        lastSceneSize_ = mode_ == ViewMode::Materials ? materials_->sceneSize() : renderer_->sceneSize();
         Q_EMIT frameDrawn();
         return;
     }
@@ -161,22 +161,11 @@ void TerrainViewport::paintGL()
     const glm::ivec2 scene = render::sceneSize(display, quality.scale);
     std::string colourProblemText;
     if (mode_ == ViewMode::Materials) {
-        render::MaterialFrame f = materialFrame_;
-        f.light = frame_.light;
-        f.width = scene.x;
-        f.height = scene.y;
-        f.quality = quality;
-        // Reduced, they would come out larger and blurred: back at rest (Always Fast keeps them).
-        f.labels = quality.scale == 1.0f || budget.preference() == render::FrameQualityPreference::AlwaysFast;
-        materials_->renderScene(f);
+        materials_->renderScene(materialFrameToDraw(scene, quality));
         materials_->present(defaultFramebufferObject(), colour_, display);
         colourProblemText = materials_->colourStatus().message();
     } else {
-        render::PreviewFrame f = frame_;
-        f.width = scene.x;
-        f.height = scene.y;
-        f.quality = quality;
-        renderer_->renderScene(f);
+        renderer_->renderScene(terrainFrameToDraw(scene, quality));
         renderer_->present(defaultFramebufferObject(), colour_, display);
         colourProblemText = renderer_->colourStatus().message();
     }
@@ -200,6 +189,28 @@ void TerrainViewport::paintGL()
         lastColourError_ = colourError;
         Q_EMIT colourProblem(colourError); // empty: it is solved
     }
+}
+
+render::MaterialFrame TerrainViewport::materialFrameToDraw(glm::ivec2 scene, const render::FrameQuality& quality) const
+{
+    render::MaterialFrame f = materialFrame_;
+    f.light = frame_.light;
+    f.width = scene.x;
+    f.height = scene.y;
+    f.quality = quality;
+    // Reduced, they would come out larger and blurred: back at rest (Always Fast keeps them).
+    f.labels = quality.scale == 1.0f ||
+               budgets_[1].preference() == render::FrameQualityPreference::AlwaysFast;
+    return f;
+}
+
+render::PreviewFrame TerrainViewport::terrainFrameToDraw(glm::ivec2 scene, const render::FrameQuality& quality) const
+{
+    render::PreviewFrame f = frame_;
+    f.width = scene.x;
+    f.height = scene.y;
+    f.quality = quality;
+    return f;
 }
 
 render::FrameQuality TerrainViewport::drawable(render::FrameQuality quality) const
@@ -236,10 +247,9 @@ void TerrainViewport::rested()
     const render::FrameBudget& budget = budgets_[mode_ == ViewMode::Materials ? 1 : 0];
     const render::FrameQuality atRest = drawable(budget.next(false));
     if (atRest == lastQuality_ || restFrameInProgress() || restReady_) return; // once; none if on screen
-    // Full frames that fit the budget (a GPU), or unmeasured, are drawn whole as any other frame; so is
-    // the material view's (its renderer draws in one pass).
+    // Full frames that fit the budget (a GPU), or unmeasured, are drawn whole as any other frame.
     const bool fits = budget.fullFrameMs() >= 0.0 && budget.fullFrameMs() <= budget.budgetMs();
-    if (!restInSteps_ || fits || budget.fullFrameMs() < 0.0 || mode_ != ViewMode::Terrain || !glReady_) {
+    if (!restInSteps_ || fits || budget.fullFrameMs() < 0.0 || !glReady_) {
         update();
         return;
     }
@@ -257,13 +267,12 @@ void TerrainViewport::startRestFrame(const render::FrameQuality& quality)
     uploadChanges();
     const qreal dpr = devicePixelRatioF();
     const glm::ivec2 display(int(width() * dpr), int(height() * dpr));
-    render::PreviewFrame f = frame_;
     const glm::ivec2 scene = render::sceneSize(display, quality.scale);
-    f.width = scene.x;
-    f.height = scene.y;
-    f.quality = quality;
     restQuality_ = quality;
-    rest_->start(f, colour_);
+    if (mode_ == ViewMode::Materials)
+        rest_->start(*materials_, materialFrameToDraw(scene, quality), colour_);
+    else
+        rest_->start(*renderer_, terrainFrameToDraw(scene, quality), colour_);
     rest_->advance(); // the first step now: the event loop comes round between steps
     doneCurrent();
     stepTimer_->start();

@@ -100,7 +100,7 @@ public:
     // The last frame's time (scene + present, the GPU idle at its end), milliseconds; for a frame at rest
     // drawn in steps, the sum of its steps' GPU times.
     double lastFrameMs() const { return lastFrameMs_; }
-    // Whether the terrain view's frame at rest is drawn in steps when full frames do not fit the budget
+    // Whether the frame at rest (either view's) is drawn in steps when full frames do not fit the budget
     // (the default), or whole in one paintGL as before (tests compare the two).
     void setRestFrameInSteps(bool inSteps) { restInSteps_ = inSteps; }
     // A frame at rest is being drawn in steps (the last frame is on screen meanwhile).
@@ -170,6 +170,9 @@ private:
     // `quality` as this viewport can draw it (and as the budget must learn it): the coarse mesh only in
     // the terrain view and where there is one.
     render::FrameQuality drawable(render::FrameQuality quality) const;
+    // What a frame of `quality` at the scene's size `scene` draws, in each view.
+    render::MaterialFrame materialFrameToDraw(glm::ivec2 scene, const render::FrameQuality& quality) const;
+    render::PreviewFrame terrainFrameToDraw(glm::ivec2 scene, const render::FrameQuality& quality) const;
     void changeCamera(const CameraSettings& c);
     void showChange(const ProjectChange& change);
     // The drawn view's camera: the terrain's or the material view's.

@@ -172,9 +172,9 @@ void RestFrameInSteps(benchmark::State& state)
     DefaultView v;
     if (!v.ready(state)) return;
     render::PreviewFrame f = render::terrainFrame(v.project, int(state.range(0)), int(state.range(1)));
-    render::RestFrame rest(v.renderer);
+    render::RestFrame rest;
     const auto draw = [&] {
-        rest.start(f, v.project.colour);
+        rest.start(v.renderer, f, v.project.colour);
         while (!rest.advance()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     };
     draw(); // the map and the view transform's shaders made once, as the viewport's first frames do

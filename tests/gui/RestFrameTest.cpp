@@ -1,7 +1,8 @@
 // The full-quality frame at rest (issue 17: "no GUI-thread work may block input for more than one frame
-// budget"): on the real window with the default project, an event-loop latency probe runs while the frame
-// at rest after an orbit is drawn, and the largest gap between its ticks must stay within the frame budget;
-// the frame presented is the frame drawn whole as before; input while it is drawn drops it for a new one.
+// budget"): on the real window with the default project, in the terrain view and the material view, an
+// event-loop latency probe runs while the frame at rest after an orbit is drawn, and the largest gap between
+// its ticks must stay within the frame budget; the frame presented is the frame drawn whole as before; input
+// while it is drawn drops it for a new one.
 
 #include "FrameBudget.h"
 #include "GuiTestSettings.h"
@@ -11,6 +12,8 @@
 #include "TerrainViewport.h"
 
 #include <QElapsedTimer>
+#include <QAction>
+#include <QDockWidget>
 #include <QImage>
 #include <QMouseEvent>
 #include <QSignalSpy>
@@ -131,6 +134,71 @@ bool openAtRest(MainWindow& w)
     return true;
 }
 
+// After an orbit, the frame at rest is drawn in steps while the event loop keeps coming round within one
+// frame budget, nothing is drawn between the orbit's last frame and it, and it is the frame drawn whole.
+void expectTheFrameAtRestInSteps(TerrainViewport* viewport)
+{
+    const double budgetMs = viewport->frameBudgetMs();
+    if (viewport->lastFrameMs() <= budgetMs) QSKIP("full frames fit the frame budget here: nothing to spread");
+
+    orbit(viewport, 4);
+    QVERIFY(!viewport->lastFrameQuality().isFull());
+    // The probe runs from the release (after the drag's last frame) until the frame at rest is presented.
+    bool presented = false;
+    int framesDrawn = 0; // from the first step on
+    bool stepped = false;
+    QObject context;
+    QObject::connect(viewport, &TerrainViewport::frameDrawn, &context, [&] {
+        presented = presented || viewport->lastFrameQuality().isFull();
+        framesDrawn += stepped ? 1 : 0;
+    });
+    QTimer seeSteps; // whether the frame at rest is drawn in steps, and from when
+    QObject::connect(&seeSteps, &QTimer::timeout, &context,
+                     [&] { stepped = stepped || viewport->restFrameInProgress(); });
+    seeSteps.start(1);
+    LatencyProbe probe(&context);
+    probe.start();
+    QTRY_VERIFY_WITH_TIMEOUT(presented, 60000);
+    const double longestMs = probe.stopMs();
+    seeSteps.stop();
+    QObject::disconnect(viewport, nullptr, &context, nullptr);
+    qInfo("longest event-loop gap while the frame at rest was drawn: %.1f ms (budget %.0f ms, viewport "
+          "%dx%d; %d steps, the longest issued in %.1f ms, %.0f ms of GPU time)",
+          longestMs, budgetMs, viewport->width(), viewport->height(), viewport->lastRestFrameSteps(),
+          viewport->lastRestFrameLongestStepMs(), viewport->lastFrameMs());
+    // The budget, plus 60 ms for llvmpipe's noise on two shared cores (a step issued just as another
+    // process takes the core, Qt composing the window after the frame). A frame at rest drawn whole
+    // takes 0.6-1.4 s here (the terrain), 130-300 ms (the material view).
+    const double boundMs = budgetMs + 60.0;
+    QVERIFY2(longestMs < boundMs, qPrintable(QStringLiteral("the GUI thread was blocked for %1 ms (bound %2 ms)")
+                                                 .arg(longestMs, 0, 'f', 1)
+                                                 .arg(boundMs)));
+    QVERIFY2(stepped, "the frame at rest was not drawn in steps");
+    // The last frame stayed on screen until the whole frame at rest replaced it: no frame in between.
+    QCOMPARE(framesDrawn, 1);
+
+    // What is on screen (a grab presents the frame at rest again) is the frame drawn whole as before,
+    // at the same camera: drawn again whole after a change that shows nothing new.
+    const QImage inSteps = viewport->grabFramebuffer();
+    QVERIFY(viewport->lastFrameQuality().isFull());
+    viewport->setRestFrameInSteps(false);
+    presented = false;
+    QObject::connect(viewport, &TerrainViewport::frameDrawn, &context,
+                     [&] { presented = presented || viewport->lastFrameQuality().isFull(); });
+    viewport->setFramePreference(strata::render::FrameQualityPreference::Auto); // a frame, then the rest
+    QTRY_VERIFY_WITH_TIMEOUT(presented, 60000);
+    QObject::disconnect(viewport, nullptr, &context, nullptr);
+    QVERIFY(!viewport->restFrameInProgress());
+    const QImage whole = viewport->grabFramebuffer();
+    viewport->setRestFrameInSteps(true);
+    QCOMPARE(inSteps.size(), whole.size());
+    // Within 2 of 255 a channel (llvmpipe draws the same passes either way; the tolerance only allows
+    // for rounding), on all but 0.1 % of the pixels.
+    const double share = differingShare(inSteps, whole, 2);
+    qInfo("pixels differing by more than 2/255 from the frame drawn whole: %.4f %%", share * 100.0);
+    QVERIFY2(share < 0.001, qPrintable(QStringLiteral("%1 % of the pixels differ").arg(share * 100.0)));
+}
+
 } // namespace
 
 class RestFrameTest : public QObject {
@@ -145,64 +213,21 @@ private Q_SLOTS:
     {
         MainWindow w;
         QVERIFY(openAtRest(w));
-        TerrainViewport* viewport = w.viewport();
-        const double budgetMs = viewport->frameBudgetMs();
-        if (viewport->lastFrameMs() <= budgetMs) QSKIP("full frames fit the frame budget here: nothing to spread");
+        expectTheFrameAtRestInSteps(w.viewport());
+    }
 
-        orbit(viewport, 4);
-        QVERIFY(!viewport->lastFrameQuality().isFull());
-        // The probe runs from the release (after the drag's last frame) until the frame at rest is presented.
-        bool presented = false;
-        int framesDrawn = 0; // from the first step on
-        bool stepped = false;
-        const auto watch = connect(viewport, &TerrainViewport::frameDrawn, this, [&] {
-            presented = presented || viewport->lastFrameQuality().isFull();
-            framesDrawn += stepped ? 1 : 0;
-        });
-        QTimer seeSteps; // whether the frame at rest is drawn in steps, and from when
-        connect(&seeSteps, &QTimer::timeout, this, [&] { stepped = stepped || viewport->restFrameInProgress(); });
-        seeSteps.start(1);
-        LatencyProbe probe(this);
-        probe.start();
-        QTRY_VERIFY_WITH_TIMEOUT(presented, 60000);
-        const double longestMs = probe.stopMs();
-        seeSteps.stop();
-        disconnect(watch);
-        qInfo("longest event-loop gap while the frame at rest was drawn: %.1f ms (budget %.0f ms, viewport "
-              "%dx%d; %d steps, the longest issued in %.1f ms, %.0f ms of GPU time)",
-              longestMs, budgetMs, viewport->width(), viewport->height(), viewport->lastRestFrameSteps(),
-              viewport->lastRestFrameLongestStepMs(), viewport->lastFrameMs());
-        // The budget, plus 60 ms for llvmpipe's noise on two shared cores (a step issued just as another
-        // process takes the core, Qt composing the window after the frame). A frame at rest drawn whole
-        // takes 0.6-1.4 s here.
-        const double boundMs = budgetMs + 60.0;
-        QVERIFY2(longestMs < boundMs, qPrintable(QStringLiteral("the GUI thread was blocked for %1 ms (bound %2 ms)")
-                                                     .arg(longestMs, 0, 'f', 1)
-                                                     .arg(boundMs)));
-        QVERIFY2(stepped, "the frame at rest was not drawn in steps");
-        // The last frame stayed on screen until the whole frame at rest replaced it: no frame in between.
-        QCOMPARE(framesDrawn, 1);
-
-        // What is on screen (a grab presents the frame at rest again) is the frame drawn whole as before,
-        // at the same camera: drawn again whole after a change that shows nothing new.
-        const QImage inSteps = viewport->grabFramebuffer();
-        QVERIFY(viewport->lastFrameQuality().isFull());
-        viewport->setRestFrameInSteps(false);
-        presented = false;
-        const auto watchWhole = connect(viewport, &TerrainViewport::frameDrawn, this,
-                                        [&] { presented = presented || viewport->lastFrameQuality().isFull(); });
-        viewport->setFramePreference(strata::render::FrameQualityPreference::Auto); // a frame, then the rest
-        QTRY_VERIFY_WITH_TIMEOUT(presented, 60000);
-        disconnect(watchWhole);
-        QVERIFY(!viewport->restFrameInProgress());
-        const QImage whole = viewport->grabFramebuffer();
-        viewport->setRestFrameInSteps(true);
-        QCOMPARE(inSteps.size(), whole.size());
-        // Within 2 of 255 a channel (llvmpipe draws the same passes either way; the tolerance only allows
-        // for rounding), on all but 0.1 % of the pixels.
-        const double share = differingShare(inSteps, whole, 2);
-        qInfo("pixels differing by more than 2/255 from the frame drawn whole: %.4f %%", share * 100.0);
-        QVERIFY2(share < 0.001, qPrintable(QStringLiteral("%1 % of the pixels differ").arg(share * 100.0)));
+    // The same in the material view (the techniques' four panes, each a parallax march per pixel), given
+    // the whole window as an artist comparing materials does (the docks closed): its frame at rest is drawn
+    // in bands of rows instead of whole in paintGL (80 ms beside the docks, ~190 ms without, on llvmpipe).
+    void theMaterialViewsFrameAtRestBlocksTheEventLoopForNoMoreThanAFrameBudget()
+    {
+        MainWindow w;
+        QVERIFY(openAtRest(w));
+        for (QDockWidget* dock : w.findChildren<QDockWidget*>()) dock->close();
+        w.findChild<QAction*>(QStringLiteral("actionMaterialView"))->trigger();
+        QVERIFY(waitForRest(w.viewport()));
+        qInfo("the material view's full frame drawn whole: %.0f ms", w.viewport()->lastFrameMs());
+        expectTheFrameAtRestInSteps(w.viewport());
     }
 
     // An orbit or an edit while the frame at rest is drawn drops it: the next frame is the new view's

@@ -1,14 +1,18 @@
-// The terrain's scene drawn in steps (TerrainRenderer::beginScene/renderStep, RestFrame: the viewport's frame
-// at rest, issue 17) is the scene drawn whole, and the sun's shadow map is drawn again only for a new mesh or
-// another sun, on the CPU mesh's path and the GPU mesher's.
+// The terrain's scene and the material view's drawn in steps (beginScene/renderStep, RestFrame: the
+// viewport's frame at rest, issue 17) are the scenes drawn whole, and the sun's shadow map is drawn again
+// only for a new mesh or another sun, on the CPU mesh's path and the GPU mesher's.
 
 #include "DisplayTarget.h"
 #include "GpuTerrainMesher.h"
 #include "HeadlessGlSuite.h"
+#include "MaterialPresets.h"
+#include "MaterialRenderer.h"
 #include "ProjectFile.h"
 #include "RestFrame.h"
 #include "TerrainBuilder.h"
 #include "TerrainRenderer.h"
+#include "TextureCache.h"
+#include "TriplanarImages.h"
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
@@ -34,7 +38,8 @@ Project sphere()
     return p;
 }
 
-std::vector<uint16_t> scenePixels(TerrainRenderer& renderer)
+template <class Renderer>
+std::vector<uint16_t> scenePixels(Renderer& renderer)
 {
     std::vector<uint16_t> pixels(size_t(kWidth) * kHeight * 4);
     renderer.readScene(pixels.data());
@@ -96,8 +101,8 @@ TEST_F(SteppedSceneTest, TheFrameAtRestIsPresentedWholeAndEqualsTheFrameDrawnWho
     renderer.present(reference.framebuffer, p.colour);
     const std::vector<uint8_t> whole = displayPixels(reference);
 
-    RestFrame rest(renderer);
-    rest.start(f, p.colour);
+    RestFrame rest;
+    rest.start(renderer, f, p.colour);
     // Polled as the viewport's timer does (a minute at most: a frame of this size takes well under one).
     for (int polls = 0; !rest.advance(); ++polls) {
         ASSERT_TRUE(rest.inProgress());
@@ -111,12 +116,12 @@ TEST_F(SteppedSceneTest, TheFrameAtRestIsPresentedWholeAndEqualsTheFrameDrawnWho
     EXPECT_TRUE(displayPixels(shown) == whole) << "the frame at rest differs from the frame drawn whole";
 
     // Dropped part-way, it is not complete and presents nothing; started again it completes.
-    rest.start(f, p.colour);
+    rest.start(renderer, f, p.colour);
     rest.advance();
     rest.cancel();
     EXPECT_FALSE(rest.inProgress());
     EXPECT_FALSE(rest.advance());
-    rest.start(f, p.colour);
+    rest.start(renderer, f, p.colour);
     for (int polls = 0; !rest.advance() && polls < 60000; ++polls) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     EXPECT_TRUE(rest.complete());
     rest.release();
@@ -168,6 +173,54 @@ TEST_F(SteppedSceneTest, TheShadowMapIsDrawnAgainOnlyForANewMeshOrAnotherSun)
     renderer.setGpuMesher(nullptr);
     renderer.release();
     gpu.release();
+}
+
+// The material view in steps (bands of each pane's rows, the resolve in bands, the overlay) is the view
+// drawn whole, pixel for pixel, in every layout: the techniques' four panes, the shapes' (culling, depth
+// cleared a pane at a time), the wipe's two sides of the line; and presented through RestFrame.
+TEST_F(SteppedSceneTest, TheMaterialViewInStepsIsTheViewDrawnWhole)
+{
+    const ProjectLoad r = loadProject(QStringLiteral(":/projects/cascades.strata.json"));
+    ASSERT_TRUE(r.ok());
+    Project p = *r.project;
+    MaterialRenderer renderer;
+    ASSERT_TRUE(renderer.initialize());
+    TextureCache cache(ColourConfig::bundled());
+    for (const char* layout : {"techniques", "shapes", "wipe"}) {
+        SCOPED_TRACE(layout);
+        const std::optional<MaterialViewSettings> view = applyMaterialPreset(QString::fromLatin1(layout), p.materials);
+        ASSERT_TRUE(view);
+        p.materials = *view;
+        QStringList warnings;
+        renderer.setPaneImages(loadMaterialImages(p, cache, warnings));
+        EXPECT_TRUE(warnings.isEmpty()) << warnings.join(QLatin1Char('\n')).toStdString();
+        const MaterialFrame f = materialFrame(p, kWidth, kHeight);
+
+        renderer.renderScene(f);
+        const std::vector<uint16_t> whole = scenePixels(renderer);
+        // 1,000 pixels a step: a pane of this size is several bands.
+        renderer.beginScene(f, 1000);
+        int steps = 0;
+        while (renderer.renderStep()) ++steps;
+        EXPECT_GE(steps, int(kWidth * kHeight / 1000)); // every pixel in a band of at most 1,000
+        EXPECT_TRUE(scenePixels(renderer) == whole) << "the view drawn in steps differs from the view drawn whole";
+
+        // Through RestFrame, as the viewport draws it at rest: what it presents is the view drawn whole.
+        const DisplayTarget reference(kWidth, kHeight, GL_RGBA8), shown(kWidth, kHeight, GL_RGBA8);
+        renderer.renderScene(f);
+        renderer.present(reference.framebuffer, p.colour);
+        RestFrame rest;
+        rest.start(renderer, f, p.colour);
+        for (int polls = 0; !rest.advance(); ++polls) {
+            ASSERT_LT(polls, 60000);
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+        EXPECT_GE(rest.steps(), 4); // a frame this small is one band a pane, then the resolve and overlay
+        rest.presentTo(shown.framebuffer);
+        EXPECT_TRUE(displayPixels(shown) == displayPixels(reference)) << "RestFrame's view differs";
+        rest.release();
+    }
+    renderer.release();
 }
 
 } // namespace
