@@ -42,6 +42,8 @@ public:
     void record(const FrameQuality& drawn, double ms);
     // The last full frame's cost; negative before the first.
     double fullFrameMs() const { return fullMs_; }
+    // The frame a moving view would draw were full frames over the budget (its current guess).
+    FrameQuality fastFrame() const { return fast(fastScale_); }
 
 private:
     // Without the sun's shadow: its taps put the navigation frame over budget on llvmpipe (issue 18).

@@ -156,8 +156,14 @@ void TerrainViewport::paintGL()
     dropRestFrame();
     uploadChanges();
     frameClock_.start();
-    const render::FrameQuality quality =
-        drawable(budget.next(moving_ || drag_ != Drag::None || interacting_ || building_));
+    render::FrameQuality quality = budget.next(moving_ || drag_ != Drag::None || interacting_ || building_);
+    // A view's first full frame has not been measured: drawn whole here, it could hold the thread for a
+    // second (llvmpipe). Where the frame at rest can be drawn in steps, the first frame is the fast one and
+    // the full frame follows in steps, which measures it.
+    if (restInSteps_ && budget.fullFrameMs() < 0.0 && quality.isFull() &&
+        budget.preference() == render::FrameQualityPreference::Auto)
+        quality = budget.fastFrame();
+    quality = drawable(quality);
     const glm::ivec2 scene = render::sceneSize(display, quality.scale);
     std::string colourProblemText;
     if (mode_ == ViewMode::Materials) {
@@ -247,9 +253,9 @@ void TerrainViewport::rested()
     const render::FrameBudget& budget = budgets_[mode_ == ViewMode::Materials ? 1 : 0];
     const render::FrameQuality atRest = drawable(budget.next(false));
     if (atRest == lastQuality_ || restFrameInProgress() || restReady_) return; // once; none if on screen
-    // Full frames that fit the budget (a GPU), or unmeasured, are drawn whole as any other frame.
+    // Full frames that fit the budget (a GPU) are drawn whole as any other frame; unmeasured ones in steps.
     const bool fits = budget.fullFrameMs() >= 0.0 && budget.fullFrameMs() <= budget.budgetMs();
-    if (!restInSteps_ || fits || budget.fullFrameMs() < 0.0 || !glReady_) {
+    if (!restInSteps_ || fits || !glReady_) {
         update();
         return;
     }

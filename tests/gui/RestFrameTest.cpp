@@ -226,8 +226,41 @@ private Q_SLOTS:
         for (QDockWidget* dock : w.findChildren<QDockWidget*>()) dock->close();
         w.findChild<QAction*>(QStringLiteral("actionMaterialView"))->trigger();
         QVERIFY(waitForRest(w.viewport()));
-        qInfo("the material view's full frame drawn whole: %.0f ms", w.viewport()->lastFrameMs());
+        qInfo("the material view's full frame: %.0f ms (its steps' GPU time)", w.viewport()->lastFrameMs());
         expectTheFrameAtRestInSteps(w.viewport());
+    }
+
+    // The material view's first frame is unmeasured: it is not drawn whole to find out what it costs (it
+    // held the thread for 130-140 ms here with the docks closed), but fast, then the full frame in steps.
+    void theFirstFullFrameOfAViewIsDrawnInSteps()
+    {
+        MainWindow w;
+        QVERIFY(openAtRest(w));
+        for (QDockWidget* dock : w.findChildren<QDockWidget*>()) dock->close();
+        QVERIFY(waitForRest(w.viewport()));
+        TerrainViewport* viewport = w.viewport();
+        QList<strata::render::FrameQuality> drawn;
+        bool stepped = false;
+        QObject context;
+        connect(viewport, &TerrainViewport::frameDrawn, &context, [&] { drawn << viewport->lastFrameQuality(); });
+        QTimer seeSteps;
+        connect(&seeSteps, &QTimer::timeout, &context, [&] { stepped = stepped || viewport->restFrameInProgress(); });
+        seeSteps.start(1);
+        LatencyProbe probe(&context);
+        probe.start();
+        w.findChild<QAction*>(QStringLiteral("actionMaterialView"))->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(!drawn.isEmpty() && drawn.back().isFull(), 60000);
+        const double longestMs = probe.stopMs();
+        seeSteps.stop();
+        qInfo("the material view's first frames: %lld, longest event-loop gap %.1f ms, the full frame in %d steps",
+              qlonglong(drawn.size()), longestMs, viewport->lastRestFrameSteps());
+        QVERIFY2(!drawn.front().isFull(), "the first frame, unmeasured, was drawn whole at full quality");
+        QVERIFY2(stepped, "the first full frame was not drawn in steps");
+        QCOMPARE(std::count_if(drawn.begin(), drawn.end(), [](const auto& q) { return q.isFull(); }), 1);
+        const double boundMs = viewport->frameBudgetMs() + 60.0;
+        QVERIFY2(longestMs < boundMs, qPrintable(QStringLiteral("the GUI thread was blocked for %1 ms (bound %2 ms)")
+                                                     .arg(longestMs, 0, 'f', 1)
+                                                     .arg(boundMs)));
     }
 
     // An orbit or an edit while the frame at rest is drawn drops it: the next frame is the new view's
