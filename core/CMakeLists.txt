@@ -1,5 +1,6 @@
 # strata_core: the project model, the density model, CPU marching cubes, mesh export, the JSON format.
-# Depends on C++20, GLM and QtCore, and for the mesh formats tinygltf and meshoptimizer: no GL, no widgets.
+# Depends on C++20, GLM and QtCore, for the mesh formats tinygltf and meshoptimizer, for the sculpt layer
+# libdeflate: no GL, no widgets.
 add_library(strata_core STATIC
   AmbientOcclusion.cpp
   AmbientOcclusionField.cpp
@@ -38,6 +39,7 @@ add_library(strata_core STATIC
   SculptLayerJson.cpp
   SculptRegionHashes.cpp
   Base64.cpp
+  ZlibData.cpp
   SculptScript.cpp
   ProgressiveBuild.cpp
   TerrainBuilder.cpp
@@ -45,6 +47,9 @@ add_library(strata_core STATIC
 )
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(strata_core PUBLIC Qt6::Core glm::glm Threads::Threads PRIVATE strata_warnings)
+# libdeflate: the sculpt layer's zlib data (core/ZlibData.h).
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+target_link_libraries(strata_core PRIVATE PkgConfig::DEFLATE)
 target_compile_definitions(strata_core PUBLIC GLM_FORCE_XYZW_ONLY QT_NO_KEYWORDS)
 
 # The SIMD density (DensitySimdKernel): one program built per instruction set and chosen at run time. The

@@ -2,6 +2,7 @@
 
 #include "Base64.h"
 #include "HalfFloat.h"
+#include "ZlibData.h"
 
 #include <QByteArray>
 #include <QJsonArray>
@@ -54,7 +55,7 @@ QJsonObject sculptLayerToJson(const SculptLayer& layer)
     o[QStringLiteral("origin")] = QJsonArray{double(l.origin.x), double(l.origin.y), double(l.origin.z)};
     o[QStringLiteral("spacing")] = double(l.spacing);
     o[QStringLiteral("blocks")] = qint64(n);
-    o[QStringLiteral("data")] = QString::fromLatin1(qCompress(raw, 6).toBase64());
+    o[QStringLiteral("data")] = QString::fromLatin1(zlibCompress(raw, 6).toBase64());
     return o;
 }
 
@@ -154,12 +155,12 @@ std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QS
     // qCompress's first four bytes are the length it inflates to (big-endian): checked before inflating,
     // so that a damaged length cannot ask for gigabytes.
     // zlib inflates at most ~1032:1, so a length past that is a lie that would only cost memory.
-    if (!dataValue.isString() || compressed.size() < 4 ||
-        qFromBigEndian<quint32>(compressed.constData()) != quint32(expected) || expected > compressed.size() * 1032) {
+    if (!dataValue.isString() || zlibFramedLength(compressed) != quint32(expected) ||
+        expected > compressed.size() * 1032) {
         fail(dataKey, QStringLiteral("damaged: not the base64 zlib data of %1 blocks").arg(qint64(count)));
         return std::nullopt;
     }
-    const QByteArray raw = qUncompress(compressed);
+    const QByteArray raw = zlibUncompress(compressed).value_or(QByteArray());
     if (raw.size() != expected) {
         fail(dataKey, QStringLiteral("damaged: the zlib data does not inflate to %1 blocks").arg(qint64(count)));
         return std::nullopt;

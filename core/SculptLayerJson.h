@@ -5,9 +5,9 @@
 //
 //   "sculpt": { "format": 1, "origin": [x, y, z], "spacing": h, "blocks": N, "data": "<base64>" }
 //
-// `data` is zlib (qCompress) of: the N blocks' indices (three int32 each, in increasing (bx, by, bz)
-// order), then their 8 x 8 x 8 offsets (x fastest) as IEEE half floats in two planes, every low byte and
-// then every high byte; little-endian. Halves because the layer holds halves (SculptLayer::set rounds to
+// `data` is zlib, framed as qCompress frames it (core/ZlibData.h), of: the N blocks' indices (three int32
+// each, in increasing (bx, by, bz) order), then their 8 x 8 x 8 offsets (x fastest) as IEEE half floats
+// in two planes, every low byte and then every high byte; little-endian. Halves because the layer holds halves (SculptLayer::set rounds to
 // them): the file is exact, a layer read back equals the layer written bit for bit. Planes because the
 // smooth offsets' high bytes repeat: zlib takes them to a fraction, where interleaved it could not
 // (the layer of 1,000 strokes: 2.5x smaller than float32 records, docs/benchmarks.md).

@@ -8,7 +8,7 @@ packages=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-qpa-plugins
   libglm-dev libepoxy-dev libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libopenimageio-dev libopencolorio-dev
-  libtinygltf-dev libmeshoptimizer-dev libopenvdb-dev libopenvdb-tools libboost-iostreams-dev
+  libdeflate-dev libtinygltf-dev libmeshoptimizer-dev libopenvdb-dev libopenvdb-tools libboost-iostreams-dev
   libgtest-dev libbenchmark-dev assimp-utils
   clang-14 libclang-rt-14-dev llvm-14
   xvfb xauth fonts-dejavu-core

@@ -7,7 +7,10 @@
 #include "DensitySimdKernel.h"
 #include "ProjectFile.h"
 #include "SculptBrush.h"
+#include "SculptLayerJson.h"
 #include "TerrainBuilder.h"
+
+#include <QFile>
 
 #include <benchmark/benchmark.h>
 
@@ -131,6 +134,12 @@ const QByteArray& projectBytes(bool sculpted)
 void BM_ProjectLoadAndMesh(benchmark::State& state)
 {
     const QByteArray& bytes = projectBytes(state.range(0) != 0);
+    // For the CLI's timings (docs/benchmarks.md, "Sculpting"): the two projects as files.
+    if (const QString dir = qEnvironmentVariable("STRATA_BENCH_PROJECTS_DIR"); !dir.isEmpty()) {
+        QFile file(dir + (state.range(0) ? QStringLiteral("/strokes.strata.json") : QStringLiteral("/plain.strata.json")));
+        if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size())
+            state.SkipWithError("STRATA_BENCH_PROJECTS_DIR: the project could not be written");
+    }
     TerrainBuilder builder;
     builder.setUpdates(false); // a project opened is built whole (the update would find the same layer)
     Mesh mesh;
@@ -148,6 +157,36 @@ void BM_ProjectLoadAndMesh(benchmark::State& state)
     state.counters["triangles"] = double(mesh.triangleCount());
 }
 BENCHMARK(BM_ProjectLoadAndMesh)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The meshing and occlusion alone of the same two projects, read once before: what the strokes' extra
+// surface costs by itself, beside what reading and adding the layer cost.
+void BM_ProjectMesh(benchmark::State& state)
+{
+    const ProjectLoad load = parseProject(projectBytes(state.range(0) != 0), QString());
+    TerrainBuilder builder;
+    builder.setUpdates(false);
+    Mesh mesh;
+    for (auto _ : state) {
+        TerrainBuildStats stats;
+        builder.buildMesh(*load.project, mesh, stats);
+        builder.buildOcclusion(*load.project, mesh, stats);
+        benchmark::DoNotOptimize(mesh.indices.data());
+    }
+    state.SetLabel(state.range(0) ? "1000 strokes" : "no strokes");
+    state.counters["triangles"] = double(mesh.triangleCount());
+}
+BENCHMARK(BM_ProjectMesh)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The 1,000 strokes' layer encoded as a save, an autosave or an export writes an edited layer: halves in
+// planes, deflated, base64.
+void BM_SculptLayerEncode(benchmark::State& state)
+{
+    const ProjectLoad load = parseProject(projectBytes(true), QString());
+    const SculptLayer& layer = *load.project->sculpt.layer;
+    for (auto _ : state) benchmark::DoNotOptimize(sculptLayerToJson(layer));
+    state.counters["blocks"] = double(layer.blocks().size());
+}
+BENCHMARK(BM_SculptLayerEncode)->Unit(benchmark::kMillisecond);
 
 void BM_ProjectParse(benchmark::State& state)
 {

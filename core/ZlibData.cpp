@@ -1,0 +1,63 @@
+#include "ZlibData.h"
+
+#include <QtEndian>
+
+#include <libdeflate.h>
+
+#include <memory>
+
+namespace strata {
+
+namespace {
+
+constexpr qsizetype kLengthBytes = 4;
+
+struct FreeCompressor {
+    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+};
+struct FreeDecompressor {
+    void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
+};
+
+} // namespace
+
+QByteArray zlibCompress(QByteArrayView raw, int level)
+{
+    const std::unique_ptr<libdeflate_compressor, FreeCompressor> compressor(libdeflate_alloc_compressor(level));
+    if (!compressor) return {};
+    const size_t bound = libdeflate_zlib_compress_bound(compressor.get(), size_t(raw.size()));
+    QByteArray framed(kLengthBytes + qsizetype(bound), Qt::Uninitialized);
+    qToBigEndian(quint32(raw.size()), framed.data());
+    const size_t written = libdeflate_zlib_compress(compressor.get(), raw.data(), size_t(raw.size()),
+                                                    framed.data() + kLengthBytes, bound);
+    if (written == 0) return {}; // cannot happen within the bound
+    framed.truncate(kLengthBytes + qsizetype(written));
+    return framed;
+}
+
+std::optional<quint32> zlibFramedLength(QByteArrayView framed)
+{
+    if (framed.size() < kLengthBytes) return std::nullopt;
+    return qFromBigEndian<quint32>(framed.data());
+}
+
+std::optional<QByteArray> zlibUncompress(QByteArrayView framed)
+{
+    const std::optional<quint32> length = zlibFramedLength(framed);
+    if (!length) return std::nullopt;
+    if (*length == 0 && framed.size() == kLengthBytes) return QByteArray(); // qCompress writes no stream for nothing
+    const std::unique_ptr<libdeflate_decompressor, FreeDecompressor> decompressor(libdeflate_alloc_decompressor());
+    if (!decompressor) return std::nullopt;
+    QByteArray raw(qsizetype(*length), Qt::Uninitialized);
+    size_t read = 0, inflated = 0;
+    const libdeflate_result r =
+        libdeflate_zlib_decompress_ex(decompressor.get(), framed.data() + kLengthBytes,
+                                      size_t(framed.size() - kLengthBytes), raw.data(), size_t(raw.size()), &read,
+                                      &inflated);
+    if (r != LIBDEFLATE_SUCCESS || inflated != size_t(raw.size()) ||
+        read != size_t(framed.size() - kLengthBytes))
+        return std::nullopt;
+    return raw;
+}
+
+} // namespace strata
