@@ -2,6 +2,7 @@
 
 #include "Base64.h"
 #include "HalfFloat.h"
+#include "ParallelFor.h"
 #include "ZlibData.h"
 
 #include <QByteArray>
@@ -9,6 +10,7 @@
 #include <QtEndian>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -166,39 +168,57 @@ std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QS
         return std::nullopt;
     }
 
-    SculptLayer::Blocks blocks;
     const qsizetype n = qsizetype(count);
     const char* keys = raw.constData();
     const auto* low = reinterpret_cast<const unsigned char*>(keys + n * kKeyBytes);
     const auto* high = low + n * kBlockBytes / 2;
+    const auto where = [&](qsizetype b) { return QStringLiteral("block %1 of %2").arg(b).arg(n); };
+    std::vector<SculptLayer::BlockKey> blockKeys(static_cast<size_t>(n));
     for (qsizetype b = 0; b < n; ++b) {
         const char* k = keys + b * kKeyBytes;
         const SculptLayer::BlockKey key{qFromLittleEndian<qint32>(k), qFromLittleEndian<qint32>(k + 4),
                                         qFromLittleEndian<qint32>(k + 8)};
-        const auto where = [&] { return QStringLiteral("block %1 of %2").arg(b).arg(n); };
         const auto outside = [](int index) { return index < -kSculptMaxBlockIndex || index > kSculptMaxBlockIndex; };
         if (outside(key[0]) || outside(key[1]) || outside(key[2])) {
-            fail(dataKey, QStringLiteral("damaged: %1 lies outside any grid").arg(where()));
+            fail(dataKey, QStringLiteral("damaged: %1 lies outside any grid").arg(where(b)));
             return std::nullopt;
         }
-        if (!blocks.empty() && !(blocks.rbegin()->first < key)) {
-            fail(dataKey, QStringLiteral("damaged: %1 is out of order or repeated").arg(where()));
+        if (b > 0 && !(blockKeys[size_t(b - 1)] < key)) {
+            fail(dataKey, QStringLiteral("damaged: %1 is out of order or repeated").arg(where(b)));
             return std::nullopt;
         }
-        auto block = std::make_shared<SculptLayer::Block>();
-        for (int i = 0; i < SculptLayer::kBlockSamples; ++i) {
-            const size_t at = size_t(b) * SculptLayer::kBlockSamples + size_t(i);
-            const float v = halfToFloat(uint16_t(low[at] | high[at] << 8)) + 0.0f; // -0 is 0 (as set() stores it)
-            if (!std::isfinite(v) || std::abs(v) > kSculptMaxOffset) {
-                fail(dataKey, QStringLiteral("damaged: %1 holds an offset that is not a finite number within %2")
-                                  .arg(where())
-                                  .arg(double(kSculptMaxOffset)));
-                return std::nullopt;
-            }
-            (*block)[size_t(i)] = v;
-        }
-        blocks.emplace_hint(blocks.end(), key, std::move(block));
+        blockKeys[size_t(b)] = key;
     }
+    // The offsets on every core (a layer of 13,000 blocks: ~13 ms on one), a chunk of blocks an item; the
+    // first damaged block is the one named, whichever thread finds it.
+    constexpr qsizetype kChunk = 256;
+    std::vector<std::shared_ptr<SculptLayer::Block>> decoded(static_cast<size_t>(n));
+    std::atomic<qsizetype> firstDamaged{n};
+    parallelFor(size_t((n + kChunk - 1) / kChunk), 0, [&](size_t chunk) {
+        const qsizetype end = std::min(n, qsizetype(chunk + 1) * kChunk);
+        for (qsizetype b = qsizetype(chunk) * kChunk; b < end; ++b) {
+            auto block = std::make_shared<SculptLayer::Block>();
+            for (int i = 0; i < SculptLayer::kBlockSamples; ++i) {
+                const size_t at = size_t(b) * SculptLayer::kBlockSamples + size_t(i);
+                const float v = halfToFloat(uint16_t(low[at] | high[at] << 8)) + 0.0f; // -0 is 0 (as set() stores it)
+                if (!std::isfinite(v) || std::abs(v) > kSculptMaxOffset) {
+                    for (qsizetype seen = firstDamaged.load(); b < seen && !firstDamaged.compare_exchange_weak(seen, b);) {
+                    }
+                    return;
+                }
+                (*block)[size_t(i)] = v;
+            }
+            decoded[size_t(b)] = std::move(block);
+        }
+    });
+    if (const qsizetype b = firstDamaged.load(); b < n) {
+        fail(dataKey, QStringLiteral("damaged: %1 holds an offset that is not a finite number within %2")
+                          .arg(where(b))
+                          .arg(double(kSculptMaxOffset)));
+        return std::nullopt;
+    }
+    SculptLayer::Blocks blocks;
+    for (qsizetype b = 0; b < n; ++b) blocks.emplace_hint(blocks.end(), blockKeys[size_t(b)], std::move(decoded[size_t(b)]));
     SculptLayer layer(lattice);
     layer.assignBlocks(std::move(blocks));
     return layer;

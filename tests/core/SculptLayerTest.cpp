@@ -459,6 +459,45 @@ TEST(SculptLayer, ATinyNegativeOffsetIsZeroAndHashesAsNone)
     EXPECT_EQ(a.contentHash(), b.contentHash());
 }
 
+// The offsets are decoded on every core, a chunk of blocks at a time: a damaged file still names its first
+// damaged block, whichever thread finds one first, and a key out of order is named too.
+TEST(SculptLayerJson, TheFirstDamagedBlockIsNamed)
+{
+    constexpr int n = 2000; // several chunks of 256
+    auto layerData = [](const std::vector<std::pair<int, uint16_t>>& damage, int swapped) {
+        QByteArray raw(qsizetype(n) * (12 + 1024), '\0');
+        for (int b = 0; b < n; ++b) {
+            const int key = b == swapped ? b + 1 : b == swapped + 1 ? b - 1 : b;
+            qToLittleEndian<qint32>(key, raw.data() + b * 12); // (key, 0, 0): increasing in x
+        }
+        char* high = raw.data() + qsizetype(n) * 12 + qsizetype(n) * 512;
+        for (auto [block, half] : damage) {
+            raw.data()[qsizetype(n) * 12 + qsizetype(block) * 512 + 5] = char(half & 0xff);
+            high[qsizetype(block) * 512 + 5] = char(half >> 8);
+        }
+        QJsonObject o = sculptLayerToJson(SculptLayer(kLattice));
+        o[QStringLiteral("blocks")] = n;
+        o[QStringLiteral("data")] = QString::fromLatin1(qCompress(raw).toBase64());
+        return o;
+    };
+    auto messageOf = [](const QJsonObject& o) {
+        std::vector<Diagnostic> errors;
+        EXPECT_FALSE(sculptLayerFromJson(o, QStringLiteral("sculpt"), errors));
+        return errors.empty() ? QString() : errors.back().path + QStringLiteral(": ") + errors.back().message;
+    };
+    // Infinity in block 1,700, NaN in 300 and 1,100: block 300 is the first.
+    const QString offsets = messageOf(layerData({{1700, 0x7c00}, {300, 0x7e00}, {1100, 0x7e00}}, -5));
+    EXPECT_TRUE(offsets.contains(QStringLiteral("sculpt.data: damaged: block 300 of 2000 holds an offset")))
+        << offsets.toStdString();
+    const QString order = messageOf(layerData({}, 900));
+    EXPECT_TRUE(order.contains(QStringLiteral("block 901 of 2000 is out of order"))) << order.toStdString();
+    // Undamaged, the same data reads.
+    std::vector<Diagnostic> errors;
+    const auto read = sculptLayerFromJson(layerData({{700, 0x3c00}}, -5), QStringLiteral("sculpt"), errors);
+    ASSERT_TRUE(read) << (errors.empty() ? "" : errors.back().message.toStdString());
+    EXPECT_EQ(read->blocks().size(), size_t(n));
+}
+
 TEST(SculptLayerJson, HostileCountsAndKeysAreRefused)
 {
     std::vector<Diagnostic> errors;
