@@ -246,7 +246,7 @@ void MaterialRenderer::beginScene(const MaterialFrame& f, size_t pixelsPerStep)
         // Band edges on whole rows of the rasteriser's tiles, where a band allows it (llvmpipe bins in
         // 64-pixel tiles: a tile cut by two bands is set up twice).
         int rows = int(std::clamp<size_t>(pixelsPerStep / size_t(scissor.z), 1, size_t(scissor.w)));
-        if (rows >= kBandAlignment) rows -= rows % kBandAlignment;
+        if (rows < scissor.w && rows >= kBandAlignment) rows -= rows % kBandAlignment;
         const int top = scissor.y + scissor.w;
         for (int y = scissor.y; y < top;) {
             int next = std::min(y + rows, top);

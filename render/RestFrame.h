@@ -37,10 +37,11 @@ public:
     // of the default terrain (~442 k triangles), so that each step's rasterising stays well inside the frame
     // budget as well.
     static constexpr size_t kTrianglesPerStep = 32768;
-    // Pixels of a material pane a step shades at most: the parallax occlusion march with its
-    // self-shadowing costs ~0.3 us a pixel on llvmpipe (the 2-core VM), so a step is ~20 ms of
-    // rasterising; the default window's view is ~10 steps.
-    static constexpr size_t kPixelsPerStep = 131072;
+    // Pixels of a material pane a step shades at most: the frame of four panes costs ~0.1 us a pixel on
+    // llvmpipe (the 2-core VM; the occlusion march with self-shadowing up to twice that), so a step is at
+    // most ~40 ms of rasterising, what a window composition queued behind it would wait. Half of it took
+    // the frame 340 ms to appear instead of 270, twice as much left a pane of a large window one step.
+    static constexpr size_t kPixelsPerStep = 262144;
 
     RestFrame() = default;
     RestFrame(const RestFrame&) = delete;

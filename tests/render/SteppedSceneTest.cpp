@@ -198,12 +198,16 @@ TEST_F(SteppedSceneTest, TheMaterialViewInStepsIsTheViewDrawnWhole)
 
         renderer.renderScene(f);
         const std::vector<uint16_t> whole = scenePixels(renderer);
-        // 1,000 pixels a step: a pane of this size is several bands.
-        renderer.beginScene(f, 1000);
-        int steps = 0;
-        while (renderer.renderStep()) ++steps;
-        EXPECT_GE(steps, int(kWidth * kHeight / 1000)); // every pixel in a band of at most 1,000
-        EXPECT_TRUE(scenePixels(renderer) == whole) << "the view drawn in steps differs from the view drawn whole";
+        // 1,000 pixels a step: a pane of this size is many bands of a few rows. 14,000: bands of 64 rows
+        // or more, their edges moved onto the rasteriser's 64-row tiles.
+        for (const size_t pixels : {size_t(1000), size_t(14000)}) {
+            renderer.beginScene(f, pixels);
+            int steps = 0;
+            while (renderer.renderStep()) ++steps;
+            EXPECT_GE(steps, int(kWidth * kHeight / pixels)); // every pixel in a band of at most `pixels`
+            EXPECT_TRUE(scenePixels(renderer) == whole)
+                << "the view drawn in steps of " << pixels << " pixels differs from the view drawn whole";
+        }
 
         // Through RestFrame, as the viewport draws it at rest: what it presents is the view drawn whole.
         const DisplayTarget reference(kWidth, kHeight, GL_RGBA8), shown(kWidth, kHeight, GL_RGBA8);
