@@ -87,8 +87,17 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
     // Sculpting: the session, the viewport's sculpt mode, its menu and dock (before the menus, so that
     // View > Panels lists the dock).
     sculpt_ = new SculptSession(doc_, this);
-    sculpt_->setReplaceDamagedPrompt([this](const QString& question) {
-        return QMessageBox::question(this, tr("Sculpted edits damaged"), question) == QMessageBox::Yes;
+    // Opened, not exec()'d: the question comes from a mouse press in the viewport, which must return.
+    sculpt_->setReplaceDamagedPrompt([this](const QString& question, SculptSession::ReplaceDamagedAnswer answered) {
+        auto* box = new QMessageBox(QMessageBox::Question, tr("Sculpted edits damaged"), question,
+                                    QMessageBox::Yes | QMessageBox::No, this);
+        box->setObjectName(QStringLiteral("replaceDamagedLayerQuestion"));
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->setWindowModality(Qt::WindowModal);
+        connect(box, &QMessageBox::finished, this, [box, answered = std::move(answered)](int) {
+            answered(box->clickedButton() == box->button(QMessageBox::Yes));
+        });
+        box->open();
     });
     sculptMode_ = new SculptMode(sculpt_, doc_, viewport_, this);
     auto* sculptMenu = new SculptMenu(this, sculpt_);

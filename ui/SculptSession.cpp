@@ -6,6 +6,7 @@
 #include "ProjectDocument.h"
 #include "SculptLayerJson.h"
 
+#include <QPointer>
 #include <QSettings>
 
 #include <glm/geometric.hpp>
@@ -52,7 +53,10 @@ SculptSession::SculptSession(ProjectDocument* doc, QObject* parent)
     // Another grid (another project, a resolution edit) may hold a brush this large no more.
     connect(doc_, &ProjectDocument::projectChanged, this, [this](const ProjectChange& change) {
         if (change.reset || change.affects(ChangeAspect::Mesh)) setBrush(brush_);
-        if (change.reset) replacingDamagedAgreed_ = false; // another document, asked again
+        if (change.reset) { // another document, asked again
+            replacingDamagedAgreed_ = askingReplaceDamaged_ = false;
+            ++documentNumber_;
+        }
     });
 }
 
@@ -141,13 +145,18 @@ bool SculptSession::mayReplaceDamagedLayer()
     const Project& p = doc_->project();
     if (replacingDamagedAgreed_ || !p.sculpt.empty() || !p.unknownKeys.contains(QLatin1String(kSculptKey)))
         return true;
-    // The press that asked starts no stroke (its release went to the question); the next one does.
-    replacingDamagedAgreed_ =
-        replaceDamaged_ &&
-        replaceDamaged_(tr("This project's sculpted edits could not be read (its file's layer is damaged), so "
-                              "the rock is shown without them, and saving keeps the damaged layer as it is. A "
-                              "stroke starts a new layer, which replaces the damaged one when you save. "
-                              "Start a new layer?"));
+    // The press that asked starts no stroke (the answer comes later); the next one after a yes does.
+    if (askingReplaceDamaged_ || !replaceDamaged_) return false;
+    askingReplaceDamaged_ = true;
+    replaceDamaged_(tr("This project's sculpted edits could not be read (its file's layer is damaged), so "
+                       "the rock is shown without them, and saving keeps the damaged layer as it is. A "
+                       "stroke starts a new layer, which replaces the damaged one when you save. "
+                       "Start a new layer?"),
+                    [self = QPointer<SculptSession>(this), asked = documentNumber_](bool yes) {
+                        if (!self || self->documentNumber_ != asked) return;
+                        self->askingReplaceDamaged_ = false;
+                        self->replacingDamagedAgreed_ = yes;
+                    });
     return false;
 }
 

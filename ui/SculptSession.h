@@ -54,10 +54,12 @@ public:
     bool inStroke() const { return stroking_; }
 
     // Asked before a stroke would start a new layer over a damaged one the project keeps as it was read
-    // (core/ProjectReader.cpp: saving keeps it, and a new layer would replace it on the next save); true
-    // goes on, from the next stroke (the press that asked starts none), for this document. Unset, no such
-    // stroke starts: nothing is lost without someone saying so.
-    using ReplaceDamagedPrompt = std::function<bool(const QString& question)>;
+    // (core/ProjectReader.cpp: saving keeps it, and a new layer would replace it on the next save). The
+    // prompt shows the question and returns at once (no event loop of its own under the mouse press that
+    // asked); `answered(true)` later lets strokes start, from the next press, for this document. Until
+    // then, and unset, no such stroke starts: nothing is lost without someone saying so.
+    using ReplaceDamagedAnswer = std::function<void(bool yes)>;
+    using ReplaceDamagedPrompt = std::function<void(const QString& question, ReplaceDamagedAnswer answered)>;
     void setReplaceDamagedPrompt(ReplaceDamagedPrompt prompt) { replaceDamaged_ = std::move(prompt); }
     int dabsInStroke() const { return dabs_; }
 
@@ -87,6 +89,8 @@ private:
     SurfaceHit first_;
     ReplaceDamagedPrompt replaceDamaged_;
     bool replacingDamagedAgreed_ = false; // for this document
+    bool askingReplaceDamaged_ = false;   // the question is open
+    unsigned documentNumber_ = 0;         // counts documents: an answer about an earlier one is dropped
     struct Kernels;
     std::unique_ptr<Kernels> kernels_;
 };

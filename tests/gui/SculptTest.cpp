@@ -14,18 +14,19 @@
 #include "SculptSession.h"
 #include "TerrainViewport.h"
 
+#include <QAbstractButton>
 #include <QAction>
+#include <QCursor>
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QMessageBox>
-#include <QCursor>
 #include <QMouseEvent>
-#include <QWheelEvent>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include <QWheelEvent>
 #include <QtTest>
 
 #include <glm/geometric.hpp>
@@ -316,14 +317,34 @@ private Q_SLOTS:
         QVERIFY(w.project().sculpt.empty());
         strata::ui::SculptSession* session = w.sculptSession();
         session->setActive(true);
-        QStringList asked;
-        bool answer = false;
-        session->setReplaceDamagedPrompt([&](const QString& q) {
-            asked << q;
-            return answer;
-        });
         const auto hit = w.sculptMode()->surfaceAt(QPointF(w.viewport()->width() / 2.0, w.viewport()->height() / 2.0));
         QVERIFY(hit);
+        // The studio's own question: the press returns at once (a timer would otherwise have to close the
+        // question for it to return), and no stroke starts while it is open.
+        bool closedByTimer = false;
+        QTimer::singleShot(5000, &w, [&] {
+            for (QWidget* top : QApplication::topLevelWidgets())
+                if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible()) {
+                    closedByTimer = true;
+                    box->button(QMessageBox::No)->click();
+                }
+        });
+        QVERIFY(!session->beginStroke(*hit));
+        QVERIFY2(!closedByTimer, "the question ran an event loop of its own inside the press");
+        QMessageBox* question = nullptr;
+        QTRY_VERIFY((question = w.findChild<QMessageBox*>(QStringLiteral("replaceDamagedLayerQuestion"))) &&
+                    question->isVisible());
+        QVERIFY(!session->beginStroke(*hit)); // asked already: no second question, no stroke
+        QCOMPARE(w.findChildren<QMessageBox*>(QStringLiteral("replaceDamagedLayerQuestion")).size(), 1);
+        question->button(QMessageBox::No)->click();
+        QVERIFY(w.project().sculpt.empty());
+
+        QStringList asked;
+        bool answer = false;
+        session->setReplaceDamagedPrompt([&](const QString& q, strata::ui::SculptSession::ReplaceDamagedAnswer answered) {
+            asked << q;
+            answered(answer);
+        });
         // No: no stroke, and a save keeps the damaged layer as the file had it.
         QVERIFY(!session->beginStroke(*hit));
         QCOMPARE(asked.size(), 1);
