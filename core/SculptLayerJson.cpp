@@ -174,28 +174,32 @@ std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QS
     const auto* high = low + n * kBlockBytes / 2;
     const auto where = [&](qsizetype b) { return QStringLiteral("block %1 of %2").arg(b).arg(n); };
     std::vector<SculptLayer::BlockKey> blockKeys(static_cast<size_t>(n));
+    // The first block whose key is damaged, and what is wrong with it; blocks before it are decoded, so
+    // that a damaged offset before it is named instead (the first damage in the file).
+    qsizetype keyed = n;
+    QString keyProblem;
     for (qsizetype b = 0; b < n; ++b) {
         const char* k = keys + b * kKeyBytes;
         const SculptLayer::BlockKey key{qFromLittleEndian<qint32>(k), qFromLittleEndian<qint32>(k + 4),
                                         qFromLittleEndian<qint32>(k + 8)};
         const auto outside = [](int index) { return index < -kSculptMaxBlockIndex || index > kSculptMaxBlockIndex; };
-        if (outside(key[0]) || outside(key[1]) || outside(key[2])) {
-            fail(dataKey, QStringLiteral("damaged: %1 lies outside any grid").arg(where(b)));
-            return std::nullopt;
-        }
-        if (b > 0 && !(blockKeys[size_t(b - 1)] < key)) {
-            fail(dataKey, QStringLiteral("damaged: %1 is out of order or repeated").arg(where(b)));
-            return std::nullopt;
+        if (outside(key[0]) || outside(key[1]) || outside(key[2]))
+            keyProblem = QStringLiteral("damaged: %1 lies outside any grid").arg(where(b));
+        else if (b > 0 && !(blockKeys[size_t(b - 1)] < key))
+            keyProblem = QStringLiteral("damaged: %1 is out of order or repeated").arg(where(b));
+        if (!keyProblem.isEmpty()) {
+            keyed = b;
+            break;
         }
         blockKeys[size_t(b)] = key;
     }
     // The offsets on every core (a layer of 13,000 blocks: ~13 ms on one), a chunk of blocks an item; the
     // first damaged block is the one named, whichever thread finds it.
     constexpr qsizetype kChunk = 256;
-    std::vector<std::shared_ptr<SculptLayer::Block>> decoded(static_cast<size_t>(n));
-    std::atomic<qsizetype> firstDamaged{n};
-    parallelFor(size_t((n + kChunk - 1) / kChunk), 0, [&](size_t chunk) {
-        const qsizetype end = std::min(n, qsizetype(chunk + 1) * kChunk);
+    std::vector<std::shared_ptr<SculptLayer::Block>> decoded(static_cast<size_t>(keyed));
+    std::atomic<qsizetype> firstDamaged{keyed};
+    parallelFor(size_t((keyed + kChunk - 1) / kChunk), 0, [&](size_t chunk) {
+        const qsizetype end = std::min(keyed, qsizetype(chunk + 1) * kChunk);
         for (qsizetype b = qsizetype(chunk) * kChunk; b < end; ++b) {
             auto block = std::make_shared<SculptLayer::Block>();
             for (int i = 0; i < SculptLayer::kBlockSamples; ++i) {
@@ -211,10 +215,14 @@ std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QS
             decoded[size_t(b)] = std::move(block);
         }
     });
-    if (const qsizetype b = firstDamaged.load(); b < n) {
+    if (const qsizetype b = firstDamaged.load(); b < keyed) {
         fail(dataKey, QStringLiteral("damaged: %1 holds an offset that is not a finite number within %2")
                           .arg(where(b))
                           .arg(double(kSculptMaxOffset)));
+        return std::nullopt;
+    }
+    if (keyed < n) {
+        fail(dataKey, keyProblem);
         return std::nullopt;
     }
     SculptLayer::Blocks blocks;

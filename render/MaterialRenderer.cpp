@@ -229,8 +229,12 @@ void MaterialRenderer::beginScene(const MaterialFrame& f, size_t pixelsPerStep)
     s.frame = f;
     s.tile = f.tile.z > 0 ? f.tile : glm::ivec4(0, 0, f.width, f.height);
     s.rects = materialPaneRects(int(f.panes.size()), f.width, f.height, f.wipe);
-    const bool whole = pixelsPerStep == std::numeric_limits<size_t>::max();
-    s.resolveBands = whole ? 1 : kResolveBands;
+    const bool stepped = pixelsPerStep != std::numeric_limits<size_t>::max();
+    s.resolveBands = stepped ? kResolveBands : 1;
+    // Multisampled, a pane is one step: llvmpipe rasterises a scissored band's first row of samples
+    // differently from the same row drawn whole (shape edges differ there), and a GPU, where 4x MSAA is
+    // the default, draws a pane within any frame budget.
+    const bool whole = !stepped || target_.resolved(f.quality.antialiasing) == Antialiasing::Multisample;
     // What each pane shows: its rectangle, or in a wipe its side of the line; cut into bands of rows.
     const int lineX = wipeLineX(f.wipePosition, f.width);
     for (size_t i = 0; i < s.rects.size(); ++i) {

@@ -43,6 +43,7 @@ void SceneTarget::begin(glm::ivec2 size, Antialiasing antialiasing)
     glViewport(0, 0, size.x, size.y);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_POLYGON_OFFSET_FILL); // a shadow map's pass dropped part-way leaves it on
     glDepthMask(GL_TRUE);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -55,6 +56,7 @@ void SceneTarget::resume()
     glViewport(0, 0, t.size.x, t.size.y);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_POLYGON_OFFSET_FILL);
     glDepthMask(GL_TRUE);
 }
 
@@ -198,7 +200,8 @@ void SceneTarget::transform(unsigned framebuffer, const ColourSettings& colour, 
     glViewport(0, 0, t.size.x, t.size.y);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
-    glDisable(GL_SCISSOR_TEST);
+    // The scissor is the caller's: RestFrame presents in bands of rows (every renderer's scene leaves it
+    // off). Turned off here, each band was the whole pass again.
     if (!displayProgram_.valid() || !t.texture) {
         // A visible failure, never a black image: magenta.
         glClearColor(0.8f, 0.0f, 0.8f, 1.0f);

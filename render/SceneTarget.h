@@ -40,7 +40,8 @@ public:
     // What Auto means on this context's driver; other choices as they are.
     Antialiasing resolved(Antialiasing antialiasing) const;
     void setColourConfig(std::shared_ptr<const ColourConfig> config);
-    // The last scene into `framebuffer` at its origin; `raw` passes values through (debug views).
+    // The last scene into `framebuffer` at its origin; `raw` passes values through (debug views). Within
+    // the caller's scissor when it has one enabled (drawn 1:1 only: the upscale ignores it).
     // `display`: the framebuffer's size when the scene was drawn smaller (upscaled to it); zero or the
     // scene's size: drawn 1:1.
     // `framebuffer`: a GL framebuffer name (GLuint).

@@ -103,7 +103,9 @@ void TerrainViewport::initializeGL()
     coarseMeshDirty_ = coarseMesh_ != nullptr;
     texturesDirty_ = true;
     // The mesher is chosen there (TerrainPipeline), with this context current for the GPU's.
-    Q_EMIT glReady(QString::fromStdString(render::glRendererName()));
+    const std::string rendererName = render::glRendererName();
+    softwareRenderer_ = render::isSoftwareRenderer(rendererName);
+    Q_EMIT glReady(QString::fromStdString(rendererName));
 }
 
 void TerrainViewport::uploadChanges()
@@ -157,10 +159,11 @@ void TerrainViewport::paintGL()
     uploadChanges();
     frameClock_.start();
     render::FrameQuality quality = budget.next(moving_ || drag_ != Drag::None || interacting_ || building_);
-    // A view's first full frame has not been measured: drawn whole here, it could hold the thread for a
-    // second (llvmpipe). Where the frame at rest can be drawn in steps, the first frame is the fast one and
-    // the full frame follows in steps, which measures it.
-    if (restInSteps_ && budget.fullFrameMs() < 0.0 && quality.isFull() &&
+    // A view's first full frame has not been measured: drawn whole here, on a software rasteriser it could
+    // hold the thread for a second. There the first frame is the fast one and the full frame follows in
+    // steps, which measures it. (A GPU draws it whole: its steps' costs, counted to the poll that sees each
+    // fence, would overstate it.)
+    if (restInSteps_ && softwareRenderer_ && budget.fullFrameMs() < 0.0 && quality.isFull() &&
         budget.preference() == render::FrameQualityPreference::Auto)
         quality = budget.fastFrame();
     quality = drawable(quality);
@@ -253,9 +256,11 @@ void TerrainViewport::rested()
     const render::FrameBudget& budget = budgets_[mode_ == ViewMode::Materials ? 1 : 0];
     const render::FrameQuality atRest = drawable(budget.next(false));
     if (atRest == lastQuality_ || restFrameInProgress() || restReady_) return; // once; none if on screen
-    // Full frames that fit the budget (a GPU) are drawn whole as any other frame; unmeasured ones in steps.
+    // Full frames that fit the budget (a GPU) are drawn whole as any other frame; unmeasured ones in steps
+    // on a software rasteriser (see paintGL), whole elsewhere.
     const bool fits = budget.fullFrameMs() >= 0.0 && budget.fullFrameMs() <= budget.budgetMs();
-    if (!restInSteps_ || fits || !glReady_) {
+    const bool unmeasured = budget.fullFrameMs() < 0.0;
+    if (!restInSteps_ || fits || (unmeasured && !softwareRenderer_) || !glReady_) {
         update();
         return;
     }

@@ -185,6 +185,7 @@ private:
     std::unique_ptr<render::MaterialRenderer> materials_;
     std::unique_ptr<render::RestFrame> rest_;
     bool restInSteps_ = true;
+    bool softwareRenderer_ = false; // llvmpipe: unmeasured full frames are drawn in steps
     bool restReady_ = false;    // rest_ is complete: paintGL presents it (again, for a grab)
     bool restRecorded_ = false; // and the budget has learnt its cost
     render::FrameQuality restQuality_;

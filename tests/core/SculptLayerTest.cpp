@@ -485,12 +485,20 @@ TEST(SculptLayerJson, TheFirstDamagedBlockIsNamed)
         EXPECT_FALSE(sculptLayerFromJson(o, QStringLiteral("sculpt"), errors));
         return errors.empty() ? QString() : errors.back().path + QStringLiteral(": ") + errors.back().message;
     };
-    // Infinity in block 1,700, NaN in 300 and 1,100: block 300 is the first.
-    const QString offsets = messageOf(layerData({{1700, 0x7c00}, {300, 0x7e00}, {1100, 0x7e00}}, -5));
-    EXPECT_TRUE(offsets.contains(QStringLiteral("sculpt.data: damaged: block 300 of 2000 holds an offset")))
-        << offsets.toStdString();
+    // Infinity at the end of the first chunk, NaN at the start of the second (decoded at the same time by
+    // two threads) and further on: block 255 is the first, whichever thread finds damage first.
+    for (int run = 0; run < 20; ++run) {
+        const QString offsets = messageOf(layerData({{1700, 0x7c00}, {256, 0x7e00}, {255, 0x7c00}, {1100, 0x7e00}}, -5));
+        ASSERT_TRUE(offsets.contains(QStringLiteral("sculpt.data: damaged: block 255 of 2000 holds an offset")))
+            << offsets.toStdString();
+    }
     const QString order = messageOf(layerData({}, 900));
     EXPECT_TRUE(order.contains(QStringLiteral("block 901 of 2000 is out of order"))) << order.toStdString();
+    // A damaged offset before a key out of order is the first damage; after it, the key is.
+    const QString before = messageOf(layerData({{5, 0x7c00}}, 900));
+    EXPECT_TRUE(before.contains(QStringLiteral("block 5 of 2000 holds an offset"))) << before.toStdString();
+    const QString after = messageOf(layerData({{1500, 0x7c00}}, 900));
+    EXPECT_TRUE(after.contains(QStringLiteral("block 901 of 2000 is out of order"))) << after.toStdString();
     // Undamaged, the same data reads.
     std::vector<Diagnostic> errors;
     const auto read = sculptLayerFromJson(layerData({{700, 0x3c00}}, -5), QStringLiteral("sculpt"), errors);

@@ -39,19 +39,19 @@ Project sphere()
 }
 
 template <class Renderer>
-std::vector<uint16_t> scenePixels(Renderer& renderer)
+std::vector<uint16_t> scenePixels(Renderer& renderer, int width = kWidth, int height = kHeight)
 {
-    std::vector<uint16_t> pixels(size_t(kWidth) * kHeight * 4);
+    std::vector<uint16_t> pixels(size_t(width) * size_t(height) * 4);
     renderer.readScene(pixels.data());
     return pixels;
 }
 
-std::vector<uint8_t> displayPixels(const DisplayTarget& target)
+std::vector<uint8_t> displayPixels(const DisplayTarget& target, int width = kWidth, int height = kHeight)
 {
-    std::vector<uint8_t> pixels(size_t(kWidth) * kHeight * 4);
+    std::vector<uint8_t> pixels(size_t(width) * size_t(height) * 4);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
     return pixels;
 }
 
@@ -176,41 +176,73 @@ TEST_F(SteppedSceneTest, TheShadowMapIsDrawnAgainOnlyForANewMeshOrAnotherSun)
 }
 
 // The material view in steps (bands of each pane's rows, the resolve in bands, the overlay) is the view
-// drawn whole, pixel for pixel, in every layout: the techniques' four panes, the shapes' (culling, depth
-// cleared a pane at a time), the wipe's two sides of the line; and presented through RestFrame.
+// drawn whole, pixel for pixel, in every layout (the techniques' four panes, the shapes' with culling and
+// depth cleared a pane at a time, the wipe's two sides of the line, none at all), with every antialiasing,
+// for a tile of a larger image as exports draw it, and with the GL state disturbed between steps as the
+// viewport's event loop may; and presented through RestFrame.
 TEST_F(SteppedSceneTest, TheMaterialViewInStepsIsTheViewDrawnWhole)
 {
+    constexpr int kW = 400, kH = 300; // four panes of 200x150: bands that start off the 64-row tiles
     const ProjectLoad r = loadProject(QStringLiteral(":/projects/cascades.strata.json"));
     ASSERT_TRUE(r.ok());
     Project p = *r.project;
     MaterialRenderer renderer;
     ASSERT_TRUE(renderer.initialize());
     TextureCache cache(ColourConfig::bundled());
-    for (const char* layout : {"techniques", "shapes", "wipe"}) {
+    for (const char* layout : {"techniques", "shapes", "wipe", ""}) {
         SCOPED_TRACE(layout);
-        const std::optional<MaterialViewSettings> view = applyMaterialPreset(QString::fromLatin1(layout), p.materials);
-        ASSERT_TRUE(view);
-        p.materials = *view;
+        if (*layout) {
+            const std::optional<MaterialViewSettings> view = applyMaterialPreset(QString::fromLatin1(layout), p.materials);
+            ASSERT_TRUE(view);
+            p.materials = *view;
+        } else {
+            p.materials.panes.clear();
+        }
         QStringList warnings;
         renderer.setPaneImages(loadMaterialImages(p, cache, warnings));
         EXPECT_TRUE(warnings.isEmpty()) << warnings.join(QLatin1Char('\n')).toStdString();
-        const MaterialFrame f = materialFrame(p, kWidth, kHeight);
-
-        renderer.renderScene(f);
-        const std::vector<uint16_t> whole = scenePixels(renderer);
-        // 1,000 pixels a step: a pane of this size is many bands of a few rows. 14,000: bands of 64 rows
-        // or more, their edges moved onto the rasteriser's 64-row tiles.
-        for (const size_t pixels : {size_t(1000), size_t(14000)}) {
-            renderer.beginScene(f, pixels);
-            int steps = 0;
-            while (renderer.renderStep()) ++steps;
-            EXPECT_GE(steps, int(kWidth * kHeight / pixels)); // every pixel in a band of at most `pixels`
-            EXPECT_TRUE(scenePixels(renderer) == whole)
-                << "the view drawn in steps of " << pixels << " pixels differs from the view drawn whole";
+        for (const Antialiasing aa : {Antialiasing::EdgeFilter, Antialiasing::None, Antialiasing::Multisample}) {
+            SCOPED_TRACE(int(aa));
+            MaterialFrame f = materialFrame(p, kW, kH);
+            f.quality.antialiasing = aa;
+            renderer.renderScene(f);
+            const std::vector<uint16_t> whole = scenePixels(renderer, kW, kH);
+            // 1,000 pixels a step: many bands of a few rows. 14,000: bands of 64 rows or more, their edges
+            // moved onto the rasteriser's 64-row tiles (multisampled, a pane is one step).
+            for (const size_t pixels : {size_t(1000), size_t(14000)}) {
+                renderer.beginScene(f, pixels);
+                int steps = 0;
+                while (renderer.renderStep()) {
+                    ++steps;
+                    // What the event loop may leave between steps: another framebuffer, blending, a scissor.
+                    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                    glEnable(GL_BLEND);
+                    glEnable(GL_SCISSOR_TEST);
+                    glScissor(0, 0, 1, 1);
+                    glDepthMask(GL_FALSE);
+                }
+                glDisable(GL_BLEND);
+                glDisable(GL_SCISSOR_TEST);
+                glDepthMask(GL_TRUE);
+                if (aa != Antialiasing::Multisample && *layout)
+                    EXPECT_GE(steps, int(kW * kH / pixels)); // every pixel in a band of at most `pixels`
+                EXPECT_TRUE(scenePixels(renderer, kW, kH) == whole)
+                    << "the view drawn in steps of " << pixels << " pixels differs from the view drawn whole";
+            }
         }
+        // A tile of a larger image, as a large export draws it: the same in steps.
+        MaterialFrame tiled = materialFrame(p, 2 * kW, 2 * kH);
+        tiled.tile = glm::ivec4(kW / 2, kH / 3, kW, kH);
+        renderer.renderScene(tiled);
+        const std::vector<uint16_t> tileWhole = scenePixels(renderer, kW, kH);
+        renderer.beginScene(tiled, 5000);
+        while (renderer.renderStep()) {
+        }
+        EXPECT_TRUE(scenePixels(renderer, kW, kH) == tileWhole) << "a tile drawn in steps differs";
 
         // Through RestFrame, as the viewport draws it at rest: what it presents is the view drawn whole.
-        const DisplayTarget reference(kWidth, kHeight, GL_RGBA8), shown(kWidth, kHeight, GL_RGBA8);
+        const MaterialFrame f = materialFrame(p, kW, kH);
+        const DisplayTarget reference(kW, kH, GL_RGBA8), shown(kW, kH, GL_RGBA8);
         renderer.renderScene(f);
         renderer.present(reference.framebuffer, p.colour);
         RestFrame rest;
@@ -219,9 +251,9 @@ TEST_F(SteppedSceneTest, TheMaterialViewInStepsIsTheViewDrawnWhole)
             ASSERT_LT(polls, 60000);
             std::this_thread::sleep_for(std::chrono::milliseconds(1));
         }
-        EXPECT_GE(rest.steps(), 4); // a frame this small is one band a pane, then the resolve and overlay
+        EXPECT_GE(rest.steps(), 10); // the panes, four bands of the resolve, the overlay, four of the transform
         rest.presentTo(shown.framebuffer);
-        EXPECT_TRUE(displayPixels(shown) == displayPixels(reference)) << "RestFrame's view differs";
+        EXPECT_TRUE(displayPixels(shown, kW, kH) == displayPixels(reference, kW, kH)) << "RestFrame's view differs";
         rest.release();
     }
     renderer.release();
