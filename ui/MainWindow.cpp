@@ -94,8 +94,14 @@ MainWindow::MainWindow(QWidget* parent, std::shared_ptr<RecoveryStore> recovery)
         box->setObjectName(QStringLiteral("replaceDamagedLayerQuestion"));
         box->setAttribute(Qt::WA_DeleteOnClose);
         box->setWindowModality(Qt::WindowModal);
-        connect(box, &QMessageBox::finished, this, [box, answered = std::move(answered)](int) {
-            answered(box->clickedButton() == box->button(QMessageBox::Yes));
+        connect(box, &QMessageBox::finished, this, [this, box, answered = std::move(answered)](int) {
+            const bool yes = box->clickedButton() == box->button(QMessageBox::Yes);
+            answered(yes);
+            // The load's warning said the damaged layer is kept: no longer what a save will do.
+            const QString notice = status_->notice();
+            if (yes && notice.contains(QLatin1String("sculpt")) && notice.contains(QLatin1String("damaged")))
+                status_->notify(tr("Sculpting starts a new layer: it replaces the damaged one when the project "
+                                   "is saved"));
         });
         box->open();
     });

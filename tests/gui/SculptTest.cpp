@@ -305,7 +305,10 @@ private Q_SLOTS:
                                   {QStringLiteral("blocks"), 2},
                                   {QStringLiteral("data"), QStringLiteral("not base64 at all")}};
         root.insert(QStringLiteral("sculpt"), damaged);
-        const QString path = dir.filePath(QStringLiteral("damaged.strata.json"));
+        // Beside the bundled textures (through a link), so that the damaged layer is the load's only warning.
+        QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("projects")));
+        QVERIFY(QFile::link(QStringLiteral(STRATA_SOURCE_DIR "/resources/textures"), dir.filePath(QStringLiteral("textures"))));
+        const QString path = dir.filePath(QStringLiteral("projects/damaged.strata.json"));
         {
             QFile f(path);
             QVERIFY(f.open(QIODevice::WriteOnly));
@@ -336,8 +339,19 @@ private Q_SLOTS:
                     question->isVisible());
         QVERIFY(!session->beginStroke(*hit)); // asked already: no second question, no stroke
         QCOMPARE(w.findChildren<QMessageBox*>(QStringLiteral("replaceDamagedLayerQuestion")).size(), 1);
+        QVERIFY2(w.notice().contains(QLatin1String("sculpt.data: damaged")), qPrintable(w.notice()));
         question->button(QMessageBox::No)->click();
         QVERIFY(w.project().sculpt.empty());
+        QVERIFY2(w.notice().contains(QLatin1String("sculpt.data: damaged")), qPrintable(w.notice()));
+        // Yes: the status bar no longer says the damaged layer is kept, since a save will replace it.
+        QVERIFY(!session->beginStroke(*hit));
+        QTRY_VERIFY((question = w.findChild<QMessageBox*>(QStringLiteral("replaceDamagedLayerQuestion"))) &&
+                    question->isVisible());
+        question->button(QMessageBox::Yes)->click();
+        QVERIFY2(w.notice().contains(QLatin1String("replaces the damaged one when the project is saved")),
+                 qPrintable(w.notice()));
+        // The lambda below asks afresh: the same file opened again is another document.
+        QVERIFY(w.openProject(path));
 
         QStringList asked;
         bool answer = false;
