@@ -47,7 +47,9 @@ add_library(strata_core STATIC
 )
 target_include_directories(strata_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/shaders)
 target_link_libraries(strata_core PUBLIC Qt6::Core glm::glm Threads::Threads PRIVATE strata_warnings)
-# libdeflate: the sculpt layer's zlib data (core/ZlibData.h).
+# libdeflate: the sculpt layer's zlib data (core/ZlibData.h). PkgConfig here too: the fuzz and core-only
+# builds reach this file before the top level finds it.
+find_package(PkgConfig REQUIRED)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(strata_core PRIVATE PkgConfig::DEFLATE)
 target_compile_definitions(strata_core PUBLIC GLM_FORCE_XYZW_ONLY QT_NO_KEYWORDS)
