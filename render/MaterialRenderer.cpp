@@ -296,16 +296,7 @@ bool MaterialRenderer::renderStep()
 void MaterialRenderer::resolveStep()
 {
     Steps& s = steps_;
-    // The edge filter reads the whole scene: each band is what the whole pass writes there.
-    const bool banded = s.resolveBands > 1;
-    if (banded) {
-        const glm::ivec2 size = target_.size();
-        const int y0 = size.y * s.resolvedBands / s.resolveBands, y1 = size.y * (s.resolvedBands + 1) / s.resolveBands;
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(0, y0, size.x, y1 - y0);
-    }
-    target_.resolve();
-    if (banded) glDisable(GL_SCISSOR_TEST);
+    target_.resolveBand(s.resolvedBands, s.resolveBands);
     if (++s.resolvedBands >= s.resolveBands) s.phase = Steps::Phase::Overlay;
 }
 

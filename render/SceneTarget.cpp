@@ -121,6 +121,20 @@ void SceneTarget::resolve()
     glBlitFramebuffer(0, 0, t.size.x, t.size.y, 0, 0, t.size.x, t.size.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
+void SceneTarget::resolveBand(int band, int bands)
+{
+    if (bands <= 1) {
+        resolve();
+        return;
+    }
+    const glm::ivec2 size = targets_[current_].size;
+    const int y0 = size.y * band / bands, y1 = size.y * (band + 1) / bands;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, y0, size.x, y1 - y0);
+    resolve();
+    glDisable(GL_SCISSOR_TEST);
+}
+
 void SceneTarget::bindResolved()
 {
     const Targets& t = targets_[current_];

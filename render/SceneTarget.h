@@ -34,6 +34,9 @@ public:
     void resume();
     // Resolves the samples, or runs the edge filter, into the texture present() reads.
     void resolve();
+    // The same for band `band` of `bands` bands of rows (bottom up), for a scene drawn in steps: the edge
+    // filter reads the whole scene, so each band is what the whole pass writes there. One band: resolve().
+    void resolveBand(int band, int bands);
     // Binds the resolved texture's framebuffer at the scene's size, for what is drawn over the scene after
     // the antialiasing (the material view's labels and rules).
     void bindResolved();

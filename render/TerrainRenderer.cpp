@@ -294,17 +294,9 @@ void TerrainRenderer::resolveStep()
 {
     Steps& s = steps_;
     // In steps, the edge filter (a full-screen pass: ~150 ms of llvmpipe's rasterising at 1280x720) runs
-    // a band of rows at a time; it reads the whole scene, so each band is what the whole pass writes there.
-    const glm::ivec2 size = target_.size();
+    // a band of rows at a time.
     const int bands = s.perStep == std::numeric_limits<size_t>::max() ? 1 : kResolveBands;
-    const bool banded = bands > 1;
-    if (banded) {
-        const int y0 = size.y * s.resolvedBands / bands, y1 = size.y * (s.resolvedBands + 1) / bands;
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(0, y0, size.x, y1 - y0);
-    }
-    target_.resolve();
-    if (banded) glDisable(GL_SCISSOR_TEST);
+    target_.resolveBand(s.resolvedBands, bands);
     if (++s.resolvedBands >= bands) s.phase = Steps::Phase::Done;
 }
 
