@@ -29,6 +29,8 @@ bench: build
 	@$(BENCH_ENV) $(BUILD)/tests/bench/strata_bench --benchmark_repetitions=7 --benchmark_report_aggregates_only=true $(BENCH_ARGS)
 	@$(BENCH_ENV) $(BUILD)/tests/bench/strata_gpu_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
 		--benchmark_report_aggregates_only=true $(GPU_BENCH_ARGS)
+	@$(BENCH_ENV) $(BUILD)/tests/bench/strata_export_bench --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true \
+		--benchmark_report_aggregates_only=true $(EXPORT_BENCH_ARGS)
 
 # libFuzzer targets of core (tests/fuzz) in their own clang build: the fuzz preset builds core, the bundled
 # projects and the fuzzers only (Qt Core, no GL). Seeds: tests/fuzz/corpus (regression cases included) and

@@ -12,6 +12,8 @@ add_library(strata_core STATIC
   FileOnDisk.cpp
   FloaterRemoval.cpp
   JsonPath.cpp
+  JsonStringFind.cpp
+  LargeBuffer.cpp
   MarchingCubesMesher.cpp
   MeshBlocks.cpp
   MeshExport.cpp

@@ -11,6 +11,7 @@
 
 #include <QByteArray>
 #include <QJsonObject>
+#include <QLatin1StringView>
 #include <QString>
 #include <QStringList>
 
@@ -60,6 +61,10 @@ QJsonObject projectToJson(const Project& project, const QString& baseDir);
 QJsonObject projectToJson(const Project& project, const QString& baseDir,
                           std::span<const ProjectParam> table);
 QByteArray projectToBytes(const Project& project, const QString& baseDir);
+// The same inside a document of the caller's: `outer` with the project's document as its member `member`
+// (the recovery file's "document"), written as Qt writes it, the sculpt layer spliced in alike.
+QByteArray projectToBytesWithin(QJsonObject outer, QLatin1StringView member, const Project& project,
+                                const QString& baseDir);
 
 // Validates, then writes atomically (QSaveFile), keeping the previous file as PATH.bak. On any failure
 // the old file is left byte-identical. nullopt on success, otherwise a message naming the file.

@@ -1,6 +1,7 @@
 // Reading and validating project files: ProjectFile.h.
 
 #include "JsonPath.h"
+#include "JsonStringFind.h"
 #include "ParamTable.h"
 #include "ParamText.h"
 #include "ProjectFile.h"
@@ -15,7 +16,9 @@
 #include <QJsonDocument>
 #include <QSet>
 
+#include <algorithm>
 #include <cmath>
+#include <string_view>
 
 namespace strata {
 namespace {
@@ -180,13 +183,25 @@ void collectUnknown(const QJsonObject& o, const QString& prefix, const QSet<QStr
 
 // The sculpt layer. A damaged one does not refuse the project: it opens on its procedural terrain, the
 // warnings say why the edits are not shown, and the damaged layer is kept as it was read (with the
-// unknown keys) so that saving loses nothing; sculpting anew replaces it.
-void readSculpt(const QJsonObject& root, Project& p, std::vector<Diagnostic>& warnings)
+// unknown keys) so that saving loses nothing; sculpting anew replaces it. `cut`, when given, is the
+// layer's data cut from the file's bytes before Qt parsed the rest (parseCut), where "data" is empty.
+void readSculpt(const QJsonObject& root, Project& p, std::vector<Diagnostic>& warnings, const EncodedSculptLayer* cut)
 {
     const QJsonValue value = root.value(QLatin1String(kSculptKey));
     if (value.isUndefined()) return;
     std::vector<Diagnostic> problems;
-    if (auto layer = sculptLayerFromJson(value, QLatin1String(kSculptKey), problems)) {
+    std::optional<EncodedSculptLayer> encoded;
+    if (value.isObject()) {
+        encoded = encodedSculptLayerOf(value.toObject());
+        if (cut) {
+            encoded->bytes = cut->bytes;
+            encoded->begin = cut->begin;
+            encoded->size = cut->size;
+        }
+    } else {
+        problems.push_back({QLatin1String(kSculptKey), QStringLiteral("expected an object (the sculpt layer)")});
+    }
+    if (auto layer = encoded ? sculptLayerFromEncoded(*encoded, QLatin1String(kSculptKey), problems) : std::nullopt) {
         // A lattice far finer than the grid is no layer the studio made (it is the grid's when made): a
         // dab on it would cost the cube of the ratio.
         const GridGeometry grid = GridGeometry::fromSettings(p.grid);
@@ -196,7 +211,7 @@ void readSculpt(const QJsonObject& root, Project& p, std::vector<Diagnostic>& wa
             p.sculpt = SculptEdits::of(std::move(*layer));
             // Written back as read, unless of() dropped blocks of zeros (then the file's text is not it).
             if (p.sculpt.layer && p.sculpt.layer->blocks().size() == blocks)
-                rememberSculptLayerJson(p.sculpt.layer, value.toObject());
+                rememberSculptLayer(p.sculpt.layer, std::move(*encoded));
             return;
         }
         problems.push_back({QLatin1String(kSculptKey) + QStringLiteral(".spacing"),
@@ -209,7 +224,7 @@ void readSculpt(const QJsonObject& root, Project& p, std::vector<Diagnostic>& wa
                                     "is kept as it is on save");
         warnings.push_back(std::move(d));
     }
-    p.unknownKeys.insert(QLatin1String(kSculptKey), value);
+    p.unknownKeys.insert(QLatin1String(kSculptKey), cut && encoded ? QJsonValue(encoded->toJson()) : value);
 }
 
 // Migrations from older format versions, one step each, oldest first. Version 1 is the first.
@@ -218,14 +233,9 @@ QJsonObject migrate(QJsonObject root, int /*fromVersion*/)
     return root;
 }
 
-} // namespace
-
-ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
-{
-    return readProject(input, baseDir, projectParams());
-}
-
-ProjectLoad readProject(const QJsonObject& input, const QString& baseDir, std::span<const ProjectParam> table)
+// readProject, with the sculpt layer's data cut out of the document when `cut` is given (readSculpt).
+ProjectLoad readDocument(const QJsonObject& input, const QString& baseDir, std::span<const ProjectParam> table,
+                         const EncodedSculptLayer* cut)
 {
     ProjectLoad result;
     Reader r{result.errors, baseDir, {}};
@@ -283,7 +293,7 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir, std::s
     forEachList([&](const auto& list) { r.list(root, list.def, list.fields, list.in(p)); });
     p.unknownKeys = unknownPart(root, table);
     collectUnknown(p.unknownKeys, QString(), sections, result.warnings);
-    readSculpt(root, p, result.warnings);
+    readSculpt(root, p, result.warnings, cut);
 
     // Cross-field checks too, so one run reports every problem (fields that failed kept their defaults).
     for (Diagnostic& d : validateProject(p)) result.errors.push_back(std::move(d));
@@ -319,6 +329,18 @@ ProjectLoad readProject(const QJsonObject& input, const QString& baseDir, std::s
                      .arg(p.materials.panes[i].textureSet, listed.join(QStringLiteral(", ")))});
     if (result.errors.empty()) result.project = std::move(p);
     return result;
+}
+
+} // namespace
+
+ProjectLoad readProject(const QJsonObject& input, const QString& baseDir)
+{
+    return readDocument(input, baseDir, projectParams(), nullptr);
+}
+
+ProjectLoad readProject(const QJsonObject& input, const QString& baseDir, std::span<const ProjectParam> table)
+{
+    return readDocument(input, baseDir, table, nullptr);
 }
 
 std::vector<Diagnostic> validateProject(const Project& p)
@@ -416,8 +438,41 @@ std::optional<QJsonObject> parseDocument(const QByteArray& bytes, std::vector<Di
     return doc.object();
 }
 
+// The document read with the sculpt layer's data cut out of its bytes first (core/JsonStringFind.h): Qt
+// parses the few kilobytes around it and the layer decodes from the file's own bytes, which its encoded
+// form then shares (a 1,000-stroke project: no 21 MB UTF-16 copy of its 10 MB of base64). nullopt when the
+// data is not where it is simply found, or when the read has anything to say about the project or its
+// layer: then the whole document is parsed as it always was, so that the diagnostics, their JSON line and
+// column included, are that parse's and a damaged layer is kept exactly as the file held it.
+std::optional<ProjectLoad> parseCut(const QByteArray& bytes, const QString& baseDir, const QStringList& overrides)
+{
+    static constexpr std::string_view kDataPath[] = {kSculptKey, kSculptDataKey};
+    const std::optional<JsonStringSpan> data = findJsonString(bytes, kDataPath);
+    if (!data) return std::nullopt;
+    QByteArray rest;
+    rest.reserve(bytes.size() - data->size);
+    rest.append(bytes.constData(), data->begin);
+    rest.append(bytes.constData() + data->begin + data->size, bytes.size() - data->begin - data->size);
+    std::vector<Diagnostic> errors;
+    std::optional<QJsonObject> root = parseDocument(rest, errors);
+    if (!root) return std::nullopt;
+    for (const QString& o : overrides)
+        if (applyOverride(*root, o)) return std::nullopt;
+    EncodedSculptLayer cut;
+    cut.bytes = bytes;
+    cut.begin = data->begin;
+    cut.size = data->size;
+    ProjectLoad r = readDocument(*root, baseDir, projectParams(), &cut);
+    const auto aboutTheLayer = [](const Diagnostic& d) {
+        return d.path == QLatin1String(kSculptKey) || d.path.startsWith(QLatin1String(kSculptKey) + QLatin1Char('.'));
+    };
+    if (!r.errors.empty() || std::any_of(r.warnings.begin(), r.warnings.end(), aboutTheLayer)) return std::nullopt;
+    return r;
+}
+
 ProjectLoad parseWithOverrides(const QByteArray& bytes, const QString& baseDir, const QStringList& overrides)
 {
+    if (std::optional<ProjectLoad> cut = parseCut(bytes, baseDir, overrides)) return std::move(*cut);
     ProjectLoad r;
     std::optional<QJsonObject> root = parseDocument(bytes, r.errors);
     if (!root) return r;

@@ -1,6 +1,7 @@
 // Writing project files and applying command-line overrides: ProjectFile.h.
 
 #include "JsonPath.h"
+#include "JsonStringFind.h"
 #include "ParamTable.h"
 #include "ParamText.h"
 #include "ProjectFile.h"
@@ -17,6 +18,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <string_view>
 #include <unistd.h>
 
 namespace strata {
@@ -92,7 +94,10 @@ QJsonObject projectToJson(const Project& p, const QString& baseDir)
     return projectToJson(p, baseDir, projectParams());
 }
 
-QJsonObject projectToJson(const Project& p, const QString& baseDir, std::span<const ProjectParam> table)
+namespace {
+
+// The document but for the sculpt layer.
+QJsonObject procedureToJson(const Project& p, const QString& baseDir, std::span<const ProjectParam> table)
 {
     // No folder (the defaults, a test): paths stay as they are in memory, absolute or bundled.
     std::optional<QDir> base;
@@ -107,14 +112,56 @@ QJsonObject projectToJson(const Project& p, const QString& baseDir, std::span<co
     forEachList([&](const auto& list) {
         json::set(root, *json::splitPath(toQString(list.def.key)), listToJson(list.in(p), list.fields, base));
     });
+    return root;
+}
+
+} // namespace
+
+QJsonObject projectToJson(const Project& p, const QString& baseDir, std::span<const ProjectParam> table)
+{
+    QJsonObject root = procedureToJson(p, baseDir, table);
     // An empty layer writes nothing (a layer read damaged is in the unknown keys, kept as it was).
     if (!p.sculpt.empty()) root.insert(QLatin1String(kSculptKey), sculptLayerToJson(p.sculpt.layer));
     return root;
 }
 
+// The layer's data is spliced into the bytes Qt writes around an empty "data" (core/JsonStringFind.h):
+// the same bytes as the document written whole (tests/core/ProjectCutTest.cpp), without taking its
+// megabytes of base64 through a QString and back to UTF-8.
 QByteArray projectToBytes(const Project& p, const QString& baseDir)
 {
-    return QJsonDocument(projectToJson(p, baseDir)).toJson(QJsonDocument::Indented);
+    return projectToBytesWithin({}, {}, p, baseDir);
+}
+
+QByteArray projectToBytesWithin(QJsonObject outer, QLatin1StringView member, const Project& p, const QString& baseDir)
+{
+    QJsonObject document = procedureToJson(p, baseDir, projectParams());
+    const auto written = [&] {
+        if (member.isEmpty()) return QJsonDocument(document).toJson(QJsonDocument::Indented);
+        outer.insert(member, document);
+        return QJsonDocument(outer).toJson(QJsonDocument::Indented);
+    };
+    if (p.sculpt.empty()) return written();
+    const EncodedSculptLayer layer = encodedSculptLayer(p.sculpt.layer);
+    QJsonObject sculpt = layer.header;
+    sculpt.insert(QLatin1String(kSculptDataKey), QString());
+    document.insert(QLatin1String(kSculptKey), sculpt);
+    const QByteArray around = written();
+    const std::string_view project[] = {std::string_view(member.data(), size_t(member.size())), kSculptKey, kSculptDataKey};
+    const std::optional<JsonStringSpan> empty =
+        findJsonString(around, member.isEmpty() ? std::span(project).subspan(1) : std::span(project));
+    // Qt writes keys unescaped and each once, so this always finds it; if it ever did not, the document
+    // written whole is the same file.
+    if (!empty || empty->size != 0) {
+        document.insert(QLatin1String(kSculptKey), layer.toJson());
+        return written();
+    }
+    QByteArray bytes;
+    bytes.reserve(around.size() + layer.size);
+    bytes.append(around.constData(), empty->begin);
+    bytes.append(layer.data());
+    bytes.append(around.constData() + empty->begin, around.size() - empty->begin);
+    return bytes;
 }
 
 std::optional<QString> saveProject(const Project& p, const QString& path)

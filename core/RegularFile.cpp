@@ -2,6 +2,8 @@
 
 #include "RegularFile.h"
 
+#include "LargeBuffer.h"
+
 #include "StoredPath.h"
 
 #include <QDir>
@@ -76,6 +78,7 @@ std::optional<QByteArray> readRegularFile(const QString& path, qint64 maxBytes, 
     // Regular files do not block; reading stops at the cap even if the file grows meanwhile.
     QByteArray bytes;
     bytes.resize(qsizetype(st.st_size));
+    adviseHugePages(bytes.data(), size_t(bytes.size())); // a sculpted project is megabytes (LargeBuffer.h)
     qint64 done = 0;
     while (true) {
         if (done == bytes.size()) {

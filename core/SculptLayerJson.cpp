@@ -2,6 +2,7 @@
 
 #include "Base64.h"
 #include "HalfFloat.h"
+#include "LargeBuffer.h"
 #include "ParallelFor.h"
 #include "ZlibData.h"
 
@@ -13,6 +14,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <mutex>
 
 namespace strata {
@@ -36,7 +38,14 @@ std::optional<double> finiteNumber(const QJsonValue& v)
 
 } // namespace
 
-QJsonObject sculptLayerToJson(const SculptLayer& layer)
+QJsonObject EncodedSculptLayer::toJson() const
+{
+    QJsonObject o = header;
+    o.insert(QLatin1String(kSculptDataKey), QString::fromLatin1(data()));
+    return o;
+}
+
+EncodedSculptLayer encodeSculptLayer(const SculptLayer& layer)
 {
     const qsizetype n = qsizetype(layer.blocks().size());
     QByteArray raw(n * kRecordBytes, Qt::Uninitialized);
@@ -52,20 +61,38 @@ QJsonObject sculptLayerToJson(const SculptLayer& layer)
         }
     }
     const SculptLattice& l = layer.lattice();
-    QJsonObject o;
-    o[QStringLiteral("format")] = kSculptFormatVersion;
-    o[QStringLiteral("origin")] = QJsonArray{double(l.origin.x), double(l.origin.y), double(l.origin.z)};
-    o[QStringLiteral("spacing")] = double(l.spacing);
-    o[QStringLiteral("blocks")] = qint64(n);
-    o[QStringLiteral("data")] = QString::fromLatin1(zlibCompress(raw, 6).toBase64());
-    return o;
+    EncodedSculptLayer e;
+    e.header[QStringLiteral("format")] = kSculptFormatVersion;
+    e.header[QStringLiteral("origin")] = QJsonArray{double(l.origin.x), double(l.origin.y), double(l.origin.z)};
+    e.header[QStringLiteral("spacing")] = double(l.spacing);
+    e.header[QStringLiteral("blocks")] = qint64(n);
+    e.bytes = zlibCompress(raw, 6).toBase64();
+    e.size = e.bytes.size();
+    return e;
+}
+
+QJsonObject sculptLayerToJson(const SculptLayer& layer)
+{
+    return encodeSculptLayer(layer).toJson();
+}
+
+EncodedSculptLayer encodedSculptLayerOf(const QJsonObject& value)
+{
+    EncodedSculptLayer e;
+    e.header = value;
+    e.header.remove(QLatin1String(kSculptDataKey));
+    const QJsonValue data = value.value(QLatin1String(kSculptDataKey));
+    // Latin-1: a character past it becomes '?', which base64 refuses as it refuses any past ASCII.
+    if (data.isString()) e.bytes = data.toString().toLatin1();
+    e.size = e.bytes.size();
+    return e;
 }
 
 namespace {
 
 struct Remembered {
     std::weak_ptr<const SculptLayer> layer;
-    QJsonObject json;
+    EncodedSculptLayer encoded;
 };
 constexpr size_t kRemembered = 4; // the document's layer, an undo step's, an autosave's, an export's
 
@@ -80,47 +107,59 @@ std::vector<Remembered>& remembered()
     return r;
 }
 
-std::optional<QJsonObject> recall(const std::shared_ptr<const SculptLayer>& layer)
+std::optional<EncodedSculptLayer> recall(const std::shared_ptr<const SculptLayer>& layer)
 {
     std::lock_guard lock(rememberedMutex());
     for (const Remembered& r : remembered())
-        if (r.layer.lock() == layer) return r.json; // a live layer: a dead one locks to null, never equal
+        if (r.layer.lock() == layer) return r.encoded; // a live layer: a dead one locks to null, never equal
     return std::nullopt;
 }
 
 } // namespace
 
-void rememberSculptLayerJson(const std::shared_ptr<const SculptLayer>& layer, const QJsonObject& json)
+void rememberSculptLayer(const std::shared_ptr<const SculptLayer>& layer, EncodedSculptLayer encoded)
 {
     if (!layer) return;
     std::lock_guard lock(rememberedMutex());
     auto& r = remembered();
     std::erase_if(r, [&](const Remembered& e) { return e.layer.expired() || e.layer.lock() == layer; });
     if (r.size() >= kRemembered) r.erase(r.begin());
-    r.push_back({layer, json});
+    r.push_back({layer, std::move(encoded)});
+}
+
+EncodedSculptLayer encodedSculptLayer(const std::shared_ptr<const SculptLayer>& layer)
+{
+    if (!layer) return {};
+    if (auto encoded = recall(layer)) return *encoded;
+    EncodedSculptLayer encoded = encodeSculptLayer(*layer);
+    rememberSculptLayer(layer, encoded);
+    return encoded;
 }
 
 QJsonObject sculptLayerToJson(const std::shared_ptr<const SculptLayer>& layer)
 {
     if (!layer) return {};
-    if (auto json = recall(layer)) return *json;
-    QJsonObject json = sculptLayerToJson(*layer);
-    rememberSculptLayerJson(layer, json);
-    return json;
+    return encodedSculptLayer(layer).toJson();
 }
 
 std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QString& path,
                                                std::vector<Diagnostic>& errors)
 {
+    if (!value.isObject()) {
+        errors.push_back({path, QStringLiteral("expected an object (the sculpt layer)")});
+        return std::nullopt;
+    }
+    return sculptLayerFromEncoded(encodedSculptLayerOf(value.toObject()), path, errors);
+}
+
+std::optional<SculptLayer> sculptLayerFromEncoded(const EncodedSculptLayer& encoded, const QString& path,
+                                                  std::vector<Diagnostic>& errors)
+{
     const size_t errorsBefore = errors.size();
     auto fail = [&](const QString& key, const QString& message) {
         errors.push_back({key.isEmpty() ? path : path + QLatin1Char('.') + key, message});
     };
-    if (!value.isObject()) {
-        fail({}, QStringLiteral("expected an object (the sculpt layer)"));
-        return std::nullopt;
-    }
-    const QJsonObject o = value.toObject();
+    const QJsonObject& o = encoded.header;
     const QJsonValue format = o.value(QStringLiteral("format"));
     if (!format.isDouble() || format.toDouble() != kSculptFormatVersion) {
         fail(QStringLiteral("format"),
@@ -149,27 +188,30 @@ std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QS
         fail(QStringLiteral("blocks"), QStringLiteral("expected a whole number of blocks"));
     if (errors.size() != errorsBefore) return std::nullopt;
 
-    const QString dataKey = QStringLiteral("data");
-    const QJsonValue dataValue = o.value(dataKey);
-    const QString dataText = dataValue.toString();
-    const QByteArray compressed = decodeBase64(dataText).value_or(QByteArray());
+    const QString dataKey = QLatin1String(kSculptDataKey);
     const qsizetype expected = qsizetype(count) * kRecordBytes;
+    // The data's bytes, inflated, and the blocks pass through fresh memory of megabytes: large buffers,
+    // one page fault a huge page (core/LargeBuffer.h), not ~120 ms of faults for a 1,000-stroke layer.
+    const std::optional<qsizetype> compressedSize = base64DecodedSize(encoded.data());
+    LargeBuffer compressed{size_t(compressedSize.value_or(0))};
+    const QByteArrayView framed = compressedSize && decodeBase64(encoded.data(), compressed.data())
+                                      ? QByteArrayView(compressed.data(), *compressedSize)
+                                      : QByteArrayView();
     // qCompress's first four bytes are the length it inflates to (big-endian): checked before inflating,
     // so that a damaged length cannot ask for gigabytes.
     // zlib inflates at most ~1032:1, so a length past that is a lie that would only cost memory.
-    if (!dataValue.isString() || zlibFramedLength(compressed) != quint32(expected) ||
-        expected > compressed.size() * 1032) {
+    if (zlibFramedLength(framed) != quint32(expected) || expected > framed.size() * 1032) {
         fail(dataKey, QStringLiteral("damaged: not the base64 zlib data of %1 blocks").arg(qint64(count)));
         return std::nullopt;
     }
-    const QByteArray raw = zlibUncompress(compressed).value_or(QByteArray());
-    if (raw.size() != expected) {
+    LargeBuffer raw{size_t(expected)};
+    if (!zlibUncompress(framed, raw.data())) {
         fail(dataKey, QStringLiteral("damaged: the zlib data does not inflate to %1 blocks").arg(qint64(count)));
         return std::nullopt;
     }
 
     const qsizetype n = qsizetype(count);
-    const char* keys = raw.constData();
+    const char* keys = raw.data();
     const auto* low = reinterpret_cast<const unsigned char*>(keys + n * kKeyBytes);
     const auto* high = low + n * kBlockBytes / 2;
     const auto where = [&](qsizetype b) { return QStringLiteral("block %1 of %2").arg(b).arg(n); };
@@ -196,12 +238,17 @@ std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QS
     // The offsets on every core (a layer of 13,000 blocks: ~13 ms on one), a chunk of blocks an item; the
     // first damaged block is the one named, whichever thread finds it.
     constexpr qsizetype kChunk = 256;
-    std::vector<std::shared_ptr<SculptLayer::Block>> decoded(static_cast<size_t>(keyed));
+    // The blocks in one large buffer that each block shares (the aliasing shared_ptr): it lives while any
+    // of them does, so a layer read stays at most this size however few of its blocks strokes leave.
+    using Block = SculptLayer::Block;
+    const auto arena = std::make_shared<LargeBuffer>(size_t(keyed) * sizeof(Block));
+    Block* const first = reinterpret_cast<Block*>(arena->data());
+    std::uninitialized_default_construct_n(first, keyed); // trivial: the blocks' lifetimes begin
     std::atomic<qsizetype> firstDamaged{keyed};
     parallelFor(size_t((keyed + kChunk - 1) / kChunk), 0, [&](size_t chunk) {
         const qsizetype end = std::min(keyed, qsizetype(chunk + 1) * kChunk);
         for (qsizetype b = qsizetype(chunk) * kChunk; b < end; ++b) {
-            auto block = std::make_shared<SculptLayer::Block>();
+            Block& block = first[b];
             for (int i = 0; i < SculptLayer::kBlockSamples; ++i) {
                 const size_t at = size_t(b) * SculptLayer::kBlockSamples + size_t(i);
                 const float v = halfToFloat(uint16_t(low[at] | high[at] << 8)) + 0.0f; // -0 is 0 (as set() stores it)
@@ -210,9 +257,8 @@ std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QS
                     }
                     return;
                 }
-                (*block)[size_t(i)] = v;
+                block[size_t(i)] = v;
             }
-            decoded[size_t(b)] = std::move(block);
         }
     });
     if (const qsizetype b = firstDamaged.load(); b < keyed) {
@@ -226,7 +272,8 @@ std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QS
         return std::nullopt;
     }
     SculptLayer::Blocks blocks;
-    for (qsizetype b = 0; b < n; ++b) blocks.emplace_hint(blocks.end(), blockKeys[size_t(b)], std::move(decoded[size_t(b)]));
+    for (qsizetype b = 0; b < n; ++b)
+        blocks.emplace_hint(blocks.end(), blockKeys[size_t(b)], std::shared_ptr<const Block>(arena, first + b));
     SculptLayer layer(lattice);
     layer.assignBlocks(std::move(blocks));
     return layer;

@@ -41,22 +41,26 @@ std::optional<quint32> zlibFramedLength(QByteArrayView framed)
     return qFromBigEndian<quint32>(framed.data());
 }
 
+bool zlibUncompress(QByteArrayView framed, char* out)
+{
+    const std::optional<quint32> length = zlibFramedLength(framed);
+    if (!length) return false;
+    if (*length == 0 && framed.size() == kLengthBytes) return true; // qCompress writes no stream for nothing
+    const std::unique_ptr<libdeflate_decompressor, FreeDecompressor> decompressor(libdeflate_alloc_decompressor());
+    if (!decompressor) return false;
+    size_t read = 0, inflated = 0;
+    const libdeflate_result r =
+        libdeflate_zlib_decompress_ex(decompressor.get(), framed.data() + kLengthBytes,
+                                      size_t(framed.size() - kLengthBytes), out, size_t(*length), &read, &inflated);
+    return r == LIBDEFLATE_SUCCESS && inflated == size_t(*length) && read == size_t(framed.size() - kLengthBytes);
+}
+
 std::optional<QByteArray> zlibUncompress(QByteArrayView framed)
 {
     const std::optional<quint32> length = zlibFramedLength(framed);
     if (!length) return std::nullopt;
-    if (*length == 0 && framed.size() == kLengthBytes) return QByteArray(); // qCompress writes no stream for nothing
-    const std::unique_ptr<libdeflate_decompressor, FreeDecompressor> decompressor(libdeflate_alloc_decompressor());
-    if (!decompressor) return std::nullopt;
     QByteArray raw(qsizetype(*length), Qt::Uninitialized);
-    size_t read = 0, inflated = 0;
-    const libdeflate_result r =
-        libdeflate_zlib_decompress_ex(decompressor.get(), framed.data() + kLengthBytes,
-                                      size_t(framed.size() - kLengthBytes), raw.data(), size_t(raw.size()), &read,
-                                      &inflated);
-    if (r != LIBDEFLATE_SUCCESS || inflated != size_t(raw.size()) ||
-        read != size_t(framed.size() - kLengthBytes))
-        return std::nullopt;
+    if (!zlibUncompress(framed, raw.data())) return std::nullopt;
     return raw;
 }
 

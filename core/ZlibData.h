@@ -18,5 +18,7 @@ std::optional<quint32> zlibFramedLength(QByteArrayView framed);
 // The bytes a frame inflates to; nullopt when it is not a whole zlib stream of exactly the length it
 // says (a damaged stream, a wrong checksum, trailing bytes).
 std::optional<QByteArray> zlibUncompress(QByteArrayView framed);
+// The same into memory of the caller's, which has room for exactly the zlibFramedLength it says.
+bool zlibUncompress(QByteArrayView framed, char* out);
 
 } // namespace strata

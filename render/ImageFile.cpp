@@ -107,7 +107,8 @@ Status writeImage(const QString& path, const RenderedImage& image, const ImageWr
     spec.attribute("Software", "Strata");
     if (!exr) spec.attribute("oiio:ColorSpace", "sRGB");
     if (exr || format == QLatin1String("png"))
-        spec.attribute(kProjectMetadataKey, std::string(projectJson.constData(), size_t(projectJson.size())));
+        // A view, not a std::string: a sculpted project is megabytes, and each copy of it is fresh pages.
+        spec.attribute(kProjectMetadataKey, OIIO::string_view(projectJson.constData(), size_t(projectJson.size())));
     if (format == QLatin1String("jpg")) spec.attribute("Compression", "jpeg:92");
     // One PNG filter for every row ("up": each byte less the one above) instead of libpng's trial of all
     // five per row: a render of the default project at 1280x720 encodes in about half the time, 3% larger.

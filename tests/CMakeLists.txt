@@ -4,6 +4,9 @@ find_package(GTest REQUIRED)
 add_executable(strata_core_tests
   core/AmbientOcclusionTest.cpp
   core/Base64Test.cpp
+  core/JsonStringFindTest.cpp
+  core/LargeBufferTest.cpp
+  core/ProjectCutTest.cpp
   core/ZlibDataTest.cpp
   core/BuildBudgetTest.cpp
   core/DensityTest.cpp

@@ -70,11 +70,11 @@ std::optional<QString> RecoveryStore::write(const Project& project, const QStrin
     QJsonObject root{{"strataRecovery", 1},
                      {"project", originalPath},
                      {"baseDir", base},
-                     {"saved", QDateTime::currentDateTime().toString(Qt::ISODate)},
-                     {"document", projectToJson(project, base)}};
+                     {"saved", QDateTime::currentDateTime().toString(Qt::ISODate)}};
     if (!originalSha256.isEmpty())
         root.insert(QStringLiteral("projectSha256"), QString::fromLatin1(originalSha256));
-    const QByteArray bytes = QJsonDocument(root).toJson();
+    // The sculpt layer's megabytes spliced in, not taken through Qt's JSON: this runs on the GUI thread.
+    const QByteArray bytes = projectToBytesWithin(root, QLatin1StringView("document"), project, base);
     QSaveFile f(recoveryFile());
     if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())
         return QStringLiteral("%1: cannot write the recovery file: %2").arg(recoveryFile(), f.errorString());

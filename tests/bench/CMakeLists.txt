@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 
-add_executable(strata_bench MesherBench.cpp BenchFields.cpp ExportBench.cpp FloaterBench.cpp SculptBench.cpp)
+add_executable(strata_bench MesherBench.cpp BenchFields.cpp ExportBench.cpp FloaterBench.cpp SculptBench.cpp SculptedProject.cpp)
 target_link_libraries(strata_bench PRIVATE strata_core strata_volume benchmark::benchmark strata_warnings)
 
 # Optional peer in the same binary, so one run measures both: VTK's vtkFlyingEdges3D on the same grids,
@@ -19,3 +19,8 @@ endif()
 add_executable(strata_gpu_bench GpuTerrainBench.cpp MaterialBench.cpp GpuFloaterBench.cpp)
 target_link_libraries(strata_gpu_bench PRIVATE strata_image benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(strata_gpu_bench PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# A project loaded, meshed and rendered as `strata render` does it, sculpted or not (issue 15). Its own
+# binary: each export makes and ends a GL context of its own, which would end strata_gpu_bench's.
+add_executable(strata_export_bench ExportImageBench.cpp SculptedProject.cpp)
+target_link_libraries(strata_export_bench PRIVATE strata_image benchmark::benchmark benchmark::benchmark_main strata_warnings)

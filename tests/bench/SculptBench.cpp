@@ -8,6 +8,7 @@
 #include "ProjectFile.h"
 #include "SculptBrush.h"
 #include "SculptLayerJson.h"
+#include "SculptedProject.h"
 #include "TerrainBuilder.h"
 
 #include <QFile>
@@ -90,45 +91,9 @@ void BM_SculptDabToMesh(benchmark::State& state)
 }
 BENCHMARK(BM_SculptDabToMesh)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The default project as JSON, without (0) or with (1) 1,000 strokes of 4 dabs each on the rock's
-// surface (as an artist lays them: found from outside towards a pillar's axis), alternately
-// adding and carving.
 const QByteArray& projectBytes(bool sculpted)
 {
-    static const QByteArray plain = projectToBytes(Project::defaults(), QString());
-    static const QByteArray strokes = [] {
-        Project p = Project::defaults();
-        const Procedural procedural(p);
-        SculptLayer layer(SculptLattice::ofGrid(GridGeometry::fromSettings(p.grid)));
-        std::mt19937 random(15);
-        std::uniform_real_distribution<float> angle(0.0f, 6.2831853f), height(-3.5f, 3.5f), step(-0.15f, 0.15f);
-        const DensityOnGrid onGrid = procedural.onGrid();
-        auto onSurface = [&](glm::vec3 inside, glm::vec3 outside) {
-            for (int i = 0; i < 30; ++i) {
-                const glm::vec3 m = 0.5f * (inside + outside);
-                (procedural.kernel(m) > 0.0f ? inside : outside) = m;
-            }
-            return inside;
-        };
-        std::uniform_int_distribution<size_t> pillar(0, p.density.pillars.size() - 1);
-        for (int s = 0, tries = 0; s < 1000 && tries < 100000; ++tries) {
-            const float a = angle(random), y = height(random);
-            const Pillar& column = p.density.pillars[pillar(random)];
-            const glm::vec3 axis(column.x, y, column.z);
-            const glm::vec3 far = axis + glm::vec3(2.0f * std::cos(a), 0.0f, 2.0f * std::sin(a));
-            if (!(procedural.kernel(axis) > 0.0f)) continue; // the pillar is not rock at this height
-            glm::vec3 c = onSurface(axis, far);
-            const SculptTool tool = s % 2 ? SculptTool::Carve : SculptTool::Add;
-            for (int d = 0; d < 4; ++d) {
-                applyDab(layer, {tool, 0.3f, 0.4f, 0.5f}, {c}, onGrid);
-                c += glm::vec3(step(random), step(random), step(random));
-            }
-            ++s;
-        }
-        p.sculpt = SculptEdits::of(std::move(layer));
-        return projectToBytes(p, QString());
-    }();
-    return sculpted ? strokes : plain;
+    return defaultProjectBytes(sculpted);
 }
 
 void BM_ProjectLoadAndMesh(benchmark::State& state)

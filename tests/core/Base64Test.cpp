@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <QString>
+#include <QByteArray>
 
 #include <random>
 
@@ -17,7 +17,7 @@ TEST(Base64, ReadsWhatQtWritesForEveryPadding)
     for (int length = 0; length < 200; ++length) {
         QByteArray bytes(length, Qt::Uninitialized);
         for (char& c : bytes) c = char(random());
-        const QString text = QString::fromLatin1(bytes.toBase64());
+        const QByteArray text = bytes.toBase64();
         const auto decoded = decodeBase64(text);
         ASSERT_TRUE(decoded.has_value()) << "length " << length;
         EXPECT_EQ(*decoded, bytes) << "length " << length;
@@ -26,13 +26,15 @@ TEST(Base64, ReadsWhatQtWritesForEveryPadding)
 
 TEST(Base64, RefusesWhatIsNotPaddedBase64)
 {
-    EXPECT_FALSE(decodeBase64(u"QUJD RA==").has_value()) << "a space";
-    EXPECT_FALSE(decodeBase64(u"QUJDRA=").has_value()) << "a length not a multiple of four";
-    EXPECT_FALSE(decodeBase64(u"QUJDRA").has_value()) << "unpadded";
-    EXPECT_FALSE(decodeBase64(u"QU=DRA==").has_value()) << "padding inside";
-    EXPECT_FALSE(decodeBase64(u"QUJDR=A=").has_value()) << "padding before the last character";
-    EXPECT_FALSE(decodeBase64(u"QUJD\u00e9A==").has_value()) << "a character past ASCII";
-    EXPECT_FALSE(decodeBase64(u"QUJ-RA==").has_value()) << "the URL alphabet";
-    EXPECT_EQ(decodeBase64(u"QUJDRA==").value(), QByteArray("ABCD"));
-    EXPECT_EQ(decodeBase64(u"").value(), QByteArray());
+    EXPECT_FALSE(decodeBase64("QUJD RA==").has_value()) << "a space";
+    EXPECT_FALSE(decodeBase64("QUJDRA=").has_value()) << "a length not a multiple of four";
+    EXPECT_FALSE(decodeBase64("QUJDRA").has_value()) << "unpadded";
+    EXPECT_FALSE(decodeBase64("QU=DRA==").has_value()) << "padding inside";
+    EXPECT_FALSE(decodeBase64("QUJDR=A=").has_value()) << "padding before the last character";
+    EXPECT_FALSE(decodeBase64("QUJ\xc3\xa9" "A==").has_value()) << "a character past ASCII (UTF-8)";
+    EXPECT_FALSE(decodeBase64("QUJD\xe9" "A==").has_value()) << "a byte past ASCII (Latin-1)";
+    EXPECT_FALSE(decodeBase64(QByteArrayView("QUJD\0A==", 8)).has_value()) << "a NUL";
+    EXPECT_FALSE(decodeBase64("QUJ-RA==").has_value()) << "the URL alphabet";
+    EXPECT_EQ(decodeBase64("QUJDRA==").value(), QByteArray("ABCD"));
+    EXPECT_EQ(decodeBase64("").value(), QByteArray());
 }

@@ -7,6 +7,10 @@
 //   is empty, to the bundled default project (:/projects/cascades.strata.json), then readProject reads it,
 //   as `strata validate FILE --set K=V` does. An assignment that fails refuses the load, as on the CLI.
 //
+// parseProject cuts the sculpt layer's data out of the bytes before Qt parses the rest (core/JsonStringFind.h):
+// what it reads must be what Qt's parse of the whole document read by readProject gives (loaded or not,
+// the same warnings, errors and project), and the string it finds must be the one Qt reads at that path.
+//
 // Nothing may crash, leak or hit undefined behaviour (the sanitizers), and every project that loads must
 // survive a save: bytes1 = projectToBytes(p), p2 = parseProject(bytes1) loads, p2 == p, and
 // projectToBytes(p2) == bytes1; saved into another folder it loads as p too; the saved document holds
@@ -15,6 +19,7 @@
 // Run: make fuzz (FUZZ_SECONDS, 600 by default) or make fuzz-ci (a fixed number of runs, in .ci/run).
 
 #include "JsonPath.h"
+#include "JsonStringFind.h"
 #include "ParamTable.h"
 #include "ProjectFile.h"
 
@@ -26,6 +31,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <string_view>
 
 namespace {
 
@@ -135,6 +141,39 @@ void checkRoundTrip(const Project& p, const QString& baseDir, const QByteArray& 
     }
 }
 
+QString linesOf(const std::vector<Diagnostic>& diagnostics)
+{
+    QStringList lines;
+    for (const auto& d : diagnostics) lines << d.toString();
+    return lines.join(QLatin1Char('\n'));
+}
+
+// The cut read (parseProject) against the whole one (Qt's parse, then readProject).
+void checkAsReadWhole(const ProjectLoad& r, const QByteArray& document, const QByteArray& input)
+{
+    QJsonParseError error{};
+    const QJsonDocument doc = QJsonDocument::fromJson(document, &error);
+    if (error.error != QJsonParseError::NoError || !doc.isObject()) {
+        if (r.ok()) fail("a document Qt does not parse as an object loaded", QString(), input, {});
+        return;
+    }
+    static constexpr std::string_view kDataPath[] = {"sculpt", "data"};
+    if (const auto span = findJsonString(document, kDataPath)) {
+        const QJsonValue v = doc.object().value(QStringLiteral("sculpt")).toObject().value(QStringLiteral("data"));
+        if (!v.isString() || v.toString() != QString::fromUtf8(document.mid(span->begin, span->size)))
+            fail("the string found at sculpt.data is not the one Qt reads there", QString(), input, {});
+    }
+    const ProjectLoad whole = readProject(doc.object(), kFileDir);
+    if (r.ok() != whole.ok() || linesOf(r.errors) != linesOf(whole.errors))
+        fail("the cut read and the whole read disagree on errors", linesOf(r.errors) + "\n---\n" + linesOf(whole.errors),
+             input, {});
+    if (linesOf(r.warnings) != linesOf(whole.warnings))
+        fail("the cut read and the whole read disagree on warnings",
+             linesOf(r.warnings) + "\n---\n" + linesOf(whole.warnings), input, {});
+    if (r.ok() && !(*r.project == *whole.project))
+        fail("the cut read and the whole read give different projects", differences(*r.project, *whole.project), input, {});
+}
+
 const QJsonObject& bundledDefault()
 {
     static const QJsonObject root = [] {
@@ -190,6 +229,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 
     if (assignments.isEmpty()) {
         const ProjectLoad r = parseProject(document, kFileDir);
+        checkAsReadWhole(r, document, input);
         if (r.ok()) checkRoundTrip(*r.project, kFileDir, input);
         return 0;
     }
