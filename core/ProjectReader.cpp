@@ -201,14 +201,17 @@ void readSculpt(const QJsonObject& root, Project& p, std::vector<Diagnostic>& wa
     } else {
         problems.push_back({QLatin1String(kSculptKey), QStringLiteral("expected an object (the sculpt layer)")});
     }
-    if (auto layer = encoded ? sculptLayerFromEncoded(*encoded, QLatin1String(kSculptKey), problems) : std::nullopt) {
+    std::optional<uint64_t> blockHashSum;
+    if (auto layer = encoded ? sculptLayerFromEncoded(*encoded, QLatin1String(kSculptKey), problems, &blockHashSum)
+                             : std::nullopt) {
         // A lattice far finer than the grid is no layer the studio made (it is the grid's when made): a
         // dab on it would cost the cube of the ratio.
         const GridGeometry grid = GridGeometry::fromSettings(p.grid);
         const float gridSpacing = SculptLattice::ofGrid(grid).spacing;
         if (layer->lattice().spacing >= gridSpacing / 8.0f) {
             const size_t blocks = layer->blocks().size();
-            p.sculpt = SculptEdits::of(std::move(*layer));
+            p.sculpt = blockHashSum ? SculptEdits::ofPruned(std::move(*layer), *blockHashSum)
+                                    : SculptEdits::of(std::move(*layer));
             // Written back as read, unless of() dropped blocks of zeros (then the file's text is not it).
             if (p.sculpt.layer && p.sculpt.layer->blocks().size() == blocks)
                 rememberSculptLayer(p.sculpt.layer, std::move(*encoded));

@@ -311,11 +311,17 @@ uint64_t SculptLayer::blockHash(const BlockKey& key, const Block& block)
 
 uint64_t SculptLayer::contentHash() const
 {
+    uint64_t sum = 0;
+    for (const auto& [key, block] : blocks_) sum += blockHash(key, *block);
+    return contentHash(lattice_, sum);
+}
+
+uint64_t SculptLayer::contentHash(const SculptLattice& lattice, uint64_t blockHashSum)
+{
     // A sum of the blocks' hashes, so that a stroke updates it from the blocks it touched (SculptEdits).
-    uint64_t h = fnv1a(fnv1a(kFnv1aOffsetBasis, &lattice_.origin, sizeof(lattice_.origin)), &lattice_.spacing,
-                       sizeof(lattice_.spacing));
-    for (const auto& [key, block] : blocks_) h += blockHash(key, *block);
-    return h;
+    return fnv1a(fnv1a(kFnv1aOffsetBasis, &lattice.origin, sizeof(lattice.origin)), &lattice.spacing,
+                 sizeof(lattice.spacing)) +
+           blockHashSum;
 }
 
 SculptEdits SculptEdits::of(SculptLayer layer)
@@ -324,6 +330,15 @@ SculptEdits SculptEdits::of(SculptLayer layer)
     if (layer.empty()) return {};
     SculptEdits edits;
     edits.hash = layer.contentHash();
+    edits.layer = std::make_shared<const SculptLayer>(std::move(layer));
+    return edits;
+}
+
+SculptEdits SculptEdits::ofPruned(SculptLayer layer, uint64_t blockHashSum)
+{
+    if (layer.empty()) return {};
+    SculptEdits edits;
+    edits.hash = SculptLayer::contentHash(layer.lattice(), blockHashSum);
     edits.layer = std::make_shared<const SculptLayer>(std::move(layer));
     return edits;
 }

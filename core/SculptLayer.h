@@ -114,6 +114,8 @@ public:
     // The lattice's FNV-1a plus the sum of blockHash over the blocks: equal layers (operator==) hash
     // equal, and a change of some blocks changes the hash by theirs alone.
     uint64_t contentHash() const;
+    // The same from the sum of blockHash over a layer's blocks, taken where they were made (the reader).
+    static uint64_t contentHash(const SculptLattice& lattice, uint64_t blockHashSum);
     // FNV-1a of a block's key and offsets; 0 for a block of zeros (it equals no block).
     static uint64_t blockHash(const BlockKey& key, const Block& block);
 
@@ -134,6 +136,9 @@ struct SculptEdits {
     uint64_t hash = 0;                        // contentHash() of the layer, 0 when empty
 
     static SculptEdits of(SculptLayer layer);
+    // The same for a layer with no block of zeros, whose blocks' hashes were summed where they were decoded
+    // (core/SculptLayerJson.cpp, on every core): no pass over the megabytes again to prune and hash them.
+    static SculptEdits ofPruned(SculptLayer layer, uint64_t blockHashSum);
     // `after` is `before`'s layer changed only within `changed` (a dab's box): the hash updated from the
     // blocks there, not taken again over the whole layer (a stroke's dabs come many times a second).
     static SculptEdits edited(const SculptEdits& before, SculptLayer after, const SculptBox& changed);

@@ -153,7 +153,7 @@ std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QS
 }
 
 std::optional<SculptLayer> sculptLayerFromEncoded(const EncodedSculptLayer& encoded, const QString& path,
-                                                  std::vector<Diagnostic>& errors)
+                                                  std::vector<Diagnostic>& errors, std::optional<uint64_t>* blockHashSum)
 {
     const size_t errorsBefore = errors.size();
     auto fail = [&](const QString& key, const QString& message) {
@@ -245,7 +245,11 @@ std::optional<SculptLayer> sculptLayerFromEncoded(const EncodedSculptLayer& enco
     Block* const first = reinterpret_cast<Block*>(arena->data());
     std::uninitialized_default_construct_n(first, keyed); // trivial: the blocks' lifetimes begin
     std::atomic<qsizetype> firstDamaged{keyed};
-    parallelFor(size_t((keyed + kChunk - 1) / kChunk), 0, [&](size_t chunk) {
+    // Each chunk's sum of block hashes (wrapping, so the order of the sums does not matter), and whether
+    // a block of zeros was among them.
+    std::vector<uint64_t> hashSums(size_t((keyed + kChunk - 1) / kChunk), 0);
+    std::atomic<bool> zeroBlock{false};
+    parallelFor(hashSums.size(), 0, [&](size_t chunk) {
         const qsizetype end = std::min(keyed, qsizetype(chunk + 1) * kChunk);
         for (qsizetype b = qsizetype(chunk) * kChunk; b < end; ++b) {
             Block& block = first[b];
@@ -259,6 +263,9 @@ std::optional<SculptLayer> sculptLayerFromEncoded(const EncodedSculptLayer& enco
                 }
                 block[size_t(i)] = v;
             }
+            const uint64_t h = SculptLayer::blockHash(blockKeys[size_t(b)], block);
+            if (h == 0) zeroBlock = true;
+            hashSums[chunk] += h;
         }
     });
     if (const qsizetype b = firstDamaged.load(); b < keyed) {
@@ -276,6 +283,11 @@ std::optional<SculptLayer> sculptLayerFromEncoded(const EncodedSculptLayer& enco
         blocks.emplace_hint(blocks.end(), blockKeys[size_t(b)], std::shared_ptr<const Block>(arena, first + b));
     SculptLayer layer(lattice);
     layer.assignBlocks(std::move(blocks));
+    if (blockHashSum) {
+        uint64_t sum = 0;
+        for (uint64_t h : hashSums) sum += h;
+        *blockHashSum = zeroBlock ? std::nullopt : std::optional<uint64_t>(sum);
+    }
     return layer;
 }
 

@@ -17,19 +17,21 @@
 namespace strata::bench {
 namespace {
 
+// 0: the default project; 1: the same with 1,000 strokes; 2: the same, read once before the loop, so
+// that what is left is the strokes' extra surface meshed and drawn (no layer format can take it away).
 void BM_ProjectToImage(benchmark::State& state)
 {
-    const bool strokes = state.range(0) != 0;
+    const bool strokes = state.range(0) != 0, readBefore = state.range(0) == 2;
     const QByteArray& bytes = defaultProjectBytes(strokes);
+    const ProjectLoad before = parseProject(bytes, QString());
+    if (!before.ok()) {
+        state.SkipWithError("the project does not load");
+        return;
+    }
     size_t triangles = 0;
     for (auto _ : state) {
-        const ProjectLoad load = parseProject(bytes, QString());
-        if (!load.ok()) {
-            state.SkipWithError("the project does not load");
-            return;
-        }
         render::ExportRequest request;
-        request.project = *load.project;
+        request.project = readBefore ? *before.project : *parseProject(bytes, QString()).project;
         request.mesher = "cpu"; // the studio's and the CLI's choice on llvmpipe, and a GPU's fair peer elsewhere
         const render::ExportResult result = render::exportImage(request);
         if (!result.ok()) {
@@ -39,11 +41,11 @@ void BM_ProjectToImage(benchmark::State& state)
         triangles = result.triangles;
         benchmark::DoNotOptimize(result.image.display.data());
     }
-    state.SetLabel(strokes ? "1000 strokes" : "no strokes");
+    state.SetLabel(!strokes ? "no strokes" : readBefore ? "1000 strokes, read before" : "1000 strokes");
     state.counters["file MiB"] = double(bytes.size()) / (1024.0 * 1024.0);
     state.counters["triangles"] = double(triangles);
 }
-BENCHMARK(BM_ProjectToImage)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ProjectToImage)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 } // namespace
 } // namespace strata::bench

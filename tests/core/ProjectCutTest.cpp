@@ -142,3 +142,23 @@ TEST(ProjectCut, WhatIsWrongWithTheDataIsSaidAsTheWholeParseSaysIt)
         EXPECT_TRUE(both.project->sculpt == whole.project->sculpt);
     }
 }
+
+TEST(ProjectCut, AFileWithABlockOfZerosReadsAsTheLayerWithoutIt)
+{
+    // Not what Strata writes (strokes prune such blocks), but a file may hold one: the reader's hash, taken
+    // as it decodes, must be the pruned layer's, as SculptEdits::of would take it.
+    Project p = sculpted();
+    SculptLayer layer = *p.sculpt.layer;
+    const glm::ivec3 far(1000, 1000, 1000);
+    layer.set(far, 0.5f);
+    layer.set(far, 0.0f); // a block of zeros, kept until pruned
+    ASSERT_EQ(layer.blocks().size(), p.sculpt.layer->blocks().size() + 1);
+    QJsonObject root = projectToJson(Project::defaults(), QString());
+    root.insert(QStringLiteral("sculpt"), sculptLayerToJson(layer));
+    const ProjectLoad load = parseProject(QJsonDocument(root).toJson(), QString());
+    ASSERT_TRUE(load.ok());
+    EXPECT_EQ(load.project->sculpt.layer->blocks().size(), p.sculpt.layer->blocks().size());
+    EXPECT_TRUE(load.project->sculpt == p.sculpt);
+    EXPECT_EQ(load.project->sculpt.hash, p.sculpt.hash);
+    EXPECT_EQ(load.project->sculpt.hash, load.project->sculpt.layer->contentHash());
+}
