@@ -21,13 +21,17 @@ public:
             ++at_;
     }
     // At a quote: past the closing one. The characters between them, and whether any is escaped; false
-    // when the string never ends. Two memchr a string, whatever its length: the long one is megabytes.
+    // when the string never ends. One memchr for the quote and one for backslashes, each over the string
+    // once, however many escapes it has (the long one is megabytes): a quote found is searched for again
+    // only when an escape turns out to reach it.
     bool string(JsonStringSpan& span, bool& escaped)
     {
         const qsizetype begin = ++at_;
         escaped = false;
+        const char* quote = nullptr;
         while (at_ < size_) {
-            const auto* quote = static_cast<const char*>(std::memchr(data_ + at_, '"', size_t(size_ - at_)));
+            if (!quote || quote < data_ + at_)
+                quote = static_cast<const char*>(std::memchr(data_ + at_, '"', size_t(size_ - at_)));
             if (!quote) return false;
             const auto* backslash = static_cast<const char*>(std::memchr(data_ + at_, '\\', size_t(quote - (data_ + at_))));
             if (!backslash) {
@@ -129,8 +133,12 @@ std::optional<JsonStringSpan> find(Scanner& s, std::span<const std::string_view>
 std::optional<JsonStringSpan> findJsonString(QByteArrayView json, std::span<const std::string_view> path)
 {
     if (path.empty()) return std::nullopt; // a document is an object here, never a string
-    Scanner s(json);
-    return find(s, path);
+    // A UTF-8 byte order mark, which Qt skips too; the span counts from the document's first byte.
+    const qsizetype mark = json.startsWith("\xef\xbb\xbf") ? 3 : 0;
+    Scanner s(json.sliced(mark));
+    std::optional<JsonStringSpan> span = find(s, path);
+    if (span) span->begin += mark;
+    return span;
 }
 
 } // namespace strata

@@ -27,8 +27,10 @@ LargeBuffer::LargeBuffer(size_t bytes) : size_(bytes)
         if (!data_) throw std::bad_alloc();
         return;
     }
+    if (bytes > SIZE_MAX / 2) throw std::bad_alloc(); // no such memory; and roundUp below cannot wrap
     // A huge page is only granted to a whole aligned 2 MiB of the mapping: map one page more and start at
-    // the first aligned address in it. The unaligned slack is never touched, so it costs no memory.
+    // the first aligned address in it. The unaligned slack is never touched, so it costs no memory; the
+    // last huge page, if granted, may hold up to 2 MiB past `bytes`.
     const size_t used = roundUp(bytes, kHugePage);
     mappingBytes_ = used + kHugePage;
     mapping_ = ::mmap(nullptr, mappingBytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);

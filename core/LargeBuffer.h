@@ -3,8 +3,11 @@
 // decoded data and blocks when a project is read. On the 2-core VM every first touch of a fresh 4 KiB page
 // costs ~10 us in the kernel, which made the 48 MB a 1,000-stroke layer passes through on its way in
 // ~120 ms of a 130 ms read (docs/benchmarks.md, "Sculpting"). Large buffers are mapped on their own and
-// asked for transparent huge pages (Linux's MADV_HUGEPAGE; the default "madvise" mode grants them only to
-// memory that asks): one fault a 2 MiB page. Where the kernel grants none, they are ordinary pages.
+// asked for transparent huge pages (Linux's MADV_HUGEPAGE; in the "madvise" mode Debian and most
+// distributions set, only memory that asks gets them): one fault a 2 MiB page. Where the kernel grants none
+// (THP off, no free huge page), they are ordinary pages. With the kernel's default defrag setting a first
+// fault there may compact memory to find a huge page: on a machine short of free memory it can take longer
+// than small pages would, never fail.
 
 #include <cstddef>
 

@@ -209,11 +209,10 @@ void readSculpt(const QJsonObject& root, Project& p, std::vector<Diagnostic>& wa
         const GridGeometry grid = GridGeometry::fromSettings(p.grid);
         const float gridSpacing = SculptLattice::ofGrid(grid).spacing;
         if (layer->lattice().spacing >= gridSpacing / 8.0f) {
-            const size_t blocks = layer->blocks().size();
-            p.sculpt = blockHashSum ? SculptEdits::ofPruned(std::move(*layer), *blockHashSum)
-                                    : SculptEdits::of(std::move(*layer));
-            // Written back as read, unless of() dropped blocks of zeros (then the file's text is not it).
-            if (p.sculpt.layer && p.sculpt.layer->blocks().size() == blocks)
+            const double inFile = encoded->header.value(QStringLiteral("blocks")).toDouble();
+            p.sculpt = SculptEdits::ofPruned(std::move(*layer), *blockHashSum);
+            // Written back as read, unless the reader dropped blocks of zeros (then the file's text is not it).
+            if (p.sculpt.layer && double(p.sculpt.layer->blocks().size()) == inFile)
                 rememberSculptLayer(p.sculpt.layer, std::move(*encoded));
             return;
         }
@@ -444,9 +443,10 @@ std::optional<QJsonObject> parseDocument(const QByteArray& bytes, std::vector<Di
 // The document read with the sculpt layer's data cut out of its bytes first (core/JsonStringFind.h): Qt
 // parses the few kilobytes around it and the layer decodes from the file's own bytes, which its encoded
 // form then shares (a 1,000-stroke project: no 21 MB UTF-16 copy of its 10 MB of base64). nullopt when the
-// data is not where it is simply found, or when the read has anything to say about the project or its
-// layer: then the whole document is parsed as it always was, so that the diagnostics, their JSON line and
-// column included, are that parse's and a damaged layer is kept exactly as the file held it.
+// data is not where it is simply found, or when the read has an error or any warning about the layer:
+// then the whole document is parsed as it always was (the layer decoded again), so that the diagnostics,
+// their JSON line and column included, are that parse's and a damaged layer is kept exactly as the file
+// held it. Other warnings are the same either way (the rest of the document is the same).
 std::optional<ProjectLoad> parseCut(const QByteArray& bytes, const QString& baseDir, const QStringList& overrides)
 {
     static constexpr std::string_view kDataPath[] = {kSculptKey, kSculptDataKey};

@@ -76,9 +76,11 @@ std::optional<QByteArray> readRegularFile(const QString& path, qint64 maxBytes, 
         return std::nullopt;
     }
     // Regular files do not block; reading stops at the cap even if the file grows meanwhile.
+    // One byte more than the size, so that the read which finds the end needs no larger buffer (a move
+    // would lose the huge pages asked for: a sculpted project is megabytes, core/LargeBuffer.h).
     QByteArray bytes;
-    bytes.resize(qsizetype(st.st_size));
-    adviseHugePages(bytes.data(), size_t(bytes.size())); // a sculpted project is megabytes (LargeBuffer.h)
+    bytes.resize(qsizetype(std::min<qint64>(maxBytes, qint64(st.st_size) + 1)));
+    adviseHugePages(bytes.data(), size_t(bytes.size()));
     qint64 done = 0;
     while (true) {
         if (done == bytes.size()) {

@@ -24,6 +24,9 @@ namespace {
 constexpr qsizetype kKeyBytes = 3 * 4;
 constexpr qsizetype kBlockBytes = qsizetype(SculptLayer::kBlockSamples) * 2;
 constexpr qsizetype kRecordBytes = kKeyBytes + kBlockBytes;
+// The most a layer may inflate to (the "blocks" check below) fits the frame's 32-bit length, so comparing
+// that length with the expected size is exact.
+static_assert(double(kMaxProjectFileBytes) * 8 < double(qint64(1) << 32));
 
 void putInt(char* at, qint32 v)
 {
@@ -278,15 +281,21 @@ std::optional<SculptLayer> sculptLayerFromEncoded(const EncodedSculptLayer& enco
         fail(dataKey, keyProblem);
         return std::nullopt;
     }
+    // A file with blocks of zeros (Strata's never has: strokes prune them) would keep the whole buffer for
+    // the blocks left after pruning: those are copied out instead, and the buffer goes with this function.
     SculptLayer::Blocks blocks;
-    for (qsizetype b = 0; b < n; ++b)
-        blocks.emplace_hint(blocks.end(), blockKeys[size_t(b)], std::shared_ptr<const Block>(arena, first + b));
+    for (qsizetype b = 0; b < n; ++b) {
+        const Block* block = first + b;
+        if (!zeroBlock) blocks.emplace_hint(blocks.end(), blockKeys[size_t(b)], std::shared_ptr<const Block>(arena, block));
+        else if (SculptLayer::blockHash(blockKeys[size_t(b)], *block) != 0)
+            blocks.emplace_hint(blocks.end(), blockKeys[size_t(b)], std::make_shared<const Block>(*block));
+    }
     SculptLayer layer(lattice);
     layer.assignBlocks(std::move(blocks));
     if (blockHashSum) {
         uint64_t sum = 0;
-        for (uint64_t h : hashSums) sum += h;
-        *blockHashSum = zeroBlock ? std::nullopt : std::optional<uint64_t>(sum);
+        for (uint64_t h : hashSums) sum += h; // a block of zeros hashes to 0: the sum is the pruned layer's
+        *blockHashSum = sum;
     }
     return layer;
 }

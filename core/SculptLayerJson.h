@@ -65,8 +65,8 @@ std::optional<SculptLayer> sculptLayerFromJson(const QJsonValue& value, const QS
                                                std::vector<Diagnostic>& errors);
 // The same from the layer's members and its data apart (the data cut from the file's bytes). An object
 // whose "data" is not a string has no text: it is damaged alike.
-// `blockHashSum`, when given, gets the sum of SculptLayer::blockHash over the blocks, taken as they were
-// decoded, unless one of them holds only zeros (SculptEdits::ofPruned takes it; SculptEdits::of otherwise).
+// The blocks of zeros a file may hold are dropped. `blockHashSum`, when given, gets the sum of
+// SculptLayer::blockHash over the blocks, taken as they were decoded (SculptEdits::ofPruned takes it).
 std::optional<SculptLayer> sculptLayerFromEncoded(const EncodedSculptLayer& encoded, const QString& path,
                                                   std::vector<Diagnostic>& errors,
                                                   std::optional<uint64_t>* blockHashSum = nullptr);

@@ -9,7 +9,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <chrono>
 #include <cstring>
+#include <future>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -102,6 +104,26 @@ TEST(JsonStringFind, NoPrefixOfADocumentIsFoundAndNoneIsReadPast)
         EXPECT_FALSE(findJsonString(QByteArrayView(bytes.get(), qsizetype(n)), kPath).has_value())
             << "the root object never closes in the first " << n << " bytes";
     }
+}
+
+TEST(JsonStringFind, ADocumentWithAByteOrderMarkIsReadPastIt)
+{
+    const QByteArray json = "\xef\xbb\xbf{\"sculpt\": {\"data\": \"QUJD\"}}";
+    ASSERT_EQ(qtReads(json), std::optional<std::string>("QUJD")) << "Qt skips the mark";
+    EXPECT_EQ(found(json), qtReads(json));
+}
+
+// Escapes before the long string (a kept unknown key of text, say) must not make the scan quadratic: it
+// was, searching for the closing quote again after each escape (8 MiB of them: over a minute). Linear, it
+// takes milliseconds; a scan still running after 30 s is the hang this guards against.
+TEST(JsonStringFind, EscapesCostTheirLengthOnce)
+{
+    QByteArray notes;
+    for (int i = 0; i < (4 << 20); ++i) notes += "\\n";
+    const QByteArray json = "{\"notes\": \"" + notes + "\", \"sculpt\": {\"data\": \"QUJD\"}}";
+    auto scan = std::async(std::launch::async, [&] { return found(json); });
+    ASSERT_EQ(scan.wait_for(std::chrono::seconds(30)), std::future_status::ready) << "the scan hangs";
+    EXPECT_EQ(scan.get(), std::optional<std::string>("QUJD"));
 }
 
 TEST(JsonStringFind, AHostileDepthOfBracketsCostsNoStack)

@@ -72,6 +72,10 @@ TEST(ProjectCut, AProjectReadWithItsDataCutIsTheProjectReadWhole)
     EXPECT_EQ(said(cut.warnings), said(whole.warnings));
     EXPECT_TRUE(cut.project->sculpt == whole.project->sculpt);
     EXPECT_EQ(cut.project->sculpt.hash, p.sculpt.hash);
+    // The cut read did read it: the layer's encoded form is the file's own bytes, not a copy Qt made.
+    const EncodedSculptLayer encoded = encodedSculptLayer(cut.project->sculpt.layer);
+    EXPECT_GE(encoded.data().data(), bytes.constData());
+    EXPECT_LE(encoded.data().data() + encoded.size, bytes.constData() + bytes.size());
     // Written back as the file held it, from the bytes the layer was read from.
     EXPECT_EQ(projectToBytes(*cut.project, QString()), bytes);
 }
@@ -129,11 +133,19 @@ TEST(ProjectCut, WhatIsWrongWithTheDataIsSaidAsTheWholeParseSaysIt)
     EXPECT_EQ(opened.warnings[0].path, QStringLiteral("sculpt.data"));
     EXPECT_TRUE(projectToBytes(*opened.project, QString()).contains(damaged.mid(span.first, span.second)));
 
-    // Two layers: not cut (which one Qt keeps is Qt's), read as the whole parse reads it.
+    // Two different layers: not cut (which one Qt keeps is Qt's), read as the whole parse reads it.
+    Project other = Project::defaults();
+    SculptLayer one(SculptLattice::ofGrid(GridGeometry::fromSettings(other.grid)));
+    one.set(glm::ivec3(40, 40, 40), 0.5f);
+    other.sculpt = SculptEdits::of(std::move(one));
+    const auto sculptMember = [](const QByteArray& b) {
+        const qsizetype at = b.indexOf("\"sculpt\"");
+        return b.mid(at, b.indexOf("\n    }", at) + 6 - at);
+    };
+    const QByteArray otherLayer = sculptMember(projectToBytes(other, QString()));
+    ASSERT_NE(otherLayer, sculptMember(good));
     QByteArray twice = good;
-    const qsizetype sculptAt = twice.indexOf("\"sculpt\"");
-    const qsizetype end = twice.indexOf("\n    }", sculptAt) + 6;
-    twice.insert(sculptAt, twice.mid(sculptAt, end - sculptAt) + ",\n    ");
+    twice.insert(twice.indexOf("\"sculpt\""), otherLayer + ",\n    ");
     const ProjectLoad both = parseProject(twice, QString());
     const ProjectLoad whole = readWhole(twice);
     ASSERT_EQ(both.ok(), whole.ok());

@@ -503,7 +503,9 @@ TEST(SculptLayerJson, TheFirstDamagedBlockIsNamed)
     std::vector<Diagnostic> errors;
     const auto read = sculptLayerFromJson(layerData({{700, 0x3c00}}, -5), QStringLiteral("sculpt"), errors);
     ASSERT_TRUE(read) << (errors.empty() ? "" : errors.back().message.toStdString());
-    EXPECT_EQ(read->blocks().size(), size_t(n));
+    // Its one block with an offset; the blocks of zeros are dropped as they are read.
+    ASSERT_EQ(read->blocks().size(), 1u);
+    EXPECT_EQ(read->blocks().begin()->first, (SculptLayer::BlockKey{700, 0, 0}));
 }
 
 TEST(SculptLayerJson, HostileCountsAndKeysAreRefused)
