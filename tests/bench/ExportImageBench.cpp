@@ -29,18 +29,31 @@ void BM_ProjectToImage(benchmark::State& state)
         return;
     }
     size_t triangles = 0;
-    for (auto _ : state) {
+    const auto exportOnce = [&]() -> bool {
+        const ProjectLoad load = readBefore ? ProjectLoad{} : parseProject(bytes, QString());
+        if (!readBefore && !load.ok()) {
+            state.SkipWithError("the project does not load");
+            return false;
+        }
         render::ExportRequest request;
-        request.project = readBefore ? *before.project : *parseProject(bytes, QString()).project;
+        request.project = readBefore ? *before.project : *load.project;
         request.mesher = "cpu"; // the studio's and the CLI's choice on llvmpipe, and a GPU's fair peer elsewhere
         const render::ExportResult result = render::exportImage(request);
         if (!result.ok()) {
             state.SkipWithError(result.error.c_str());
-            return;
+            return false;
         }
         triangles = result.triangles;
         benchmark::DoNotOptimize(result.image.display.data());
-    }
+        return true;
+    };
+    // The first exports of a process are slower (~1.15 s, then ~0.85 s, then ~0.7 s for the sculpted
+    // project here): the heap growing to fit, the driver's first programs. Two untimed ones first, so that
+    // every repetition measures the steady state (a fresh process's cost is `strata render`'s, timed apart).
+    for (int warm = 0; warm < 2; ++warm)
+        if (!exportOnce()) return;
+    for (auto _ : state)
+        if (!exportOnce()) return;
     state.SetLabel(!strokes ? "no strokes" : readBefore ? "1000 strokes, read before" : "1000 strokes");
     state.counters["file MiB"] = double(bytes.size()) / (1024.0 * 1024.0);
     state.counters["triangles"] = double(triangles);
