@@ -64,4 +64,9 @@ std::optional<QByteArray> zlibUncompress(QByteArrayView framed)
     return raw;
 }
 
+quint32 crc32Of(QByteArrayView data, quint32 crc)
+{
+    return libdeflate_crc32(crc, data.data(), size_t(data.size()));
+}
+
 } // namespace strata

@@ -21,4 +21,7 @@ std::optional<QByteArray> zlibUncompress(QByteArrayView framed);
 // The same into memory of the caller's, which has room for exactly the zlibFramedLength it says.
 bool zlibUncompress(QByteArrayView framed, char* out);
 
+// zlib's CRC-32 of `data`, continuing from `crc` (0 to start): the checksum of a PNG chunk too.
+quint32 crc32Of(QByteArrayView data, quint32 crc = 0);
+
 } // namespace strata

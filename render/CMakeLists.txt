@@ -40,7 +40,7 @@ target_link_libraries(strata_render PUBLIC strata_core strata_shaders strata_res
 # Image files through OpenImageIO, apart from strata_render so that binaries which write no images do not
 # load OpenImageIO (DESIGN.md: ~0.4 s of start-up). Debian's OIIO CMake package is broken: pkg-config.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET GLOBAL OpenImageIO)
-add_library(strata_image STATIC ImageFile.cpp TextureCache.cpp TextureImage.cpp TriplanarImages.cpp)
+add_library(strata_image STATIC ImageFile.cpp PngProjectChunk.cpp TextureCache.cpp TextureImage.cpp TriplanarImages.cpp)
 target_include_directories(strata_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_image PUBLIC strata_render PRIVATE PkgConfig::OIIO PkgConfig::OCIO strata_warnings)
 # One image export (render, embed the project, write) for strata render, the studio and the goldens.

@@ -1,5 +1,6 @@
 #include "ImageFile.h"
 
+#include "PngProjectChunk.h"
 #include "ProjectFile.h"
 #include "RegularFile.h"
 
@@ -106,9 +107,11 @@ Status writeImage(const QString& path, const RenderedImage& image, const ImageWr
     OIIO::ImageSpec spec(image.width, image.height, 4, fileType);
     spec.attribute("Software", "Strata");
     if (!exr) spec.attribute("oiio:ColorSpace", "sRGB");
-    if (exr || format == QLatin1String("png"))
-        // A view, not a std::string: a sculpted project is megabytes, and each copy of it is fresh pages.
-        spec.attribute(kProjectMetadataKey, OIIO::string_view(projectJson.constData(), size_t(projectJson.size())));
+    // A PNG's project is a chunk of Strata's own, appended once OpenImageIO has written the image
+    // (render/PngProjectChunk.h: OpenImageIO keeps every string attribute for good). EXR's stays an
+    // attribute of OpenImageIO's.
+    const bool pngWithProject = format == QLatin1String("png") && !projectJson.isEmpty();
+    if (exr) spec.attribute(kProjectMetadataKey, OIIO::string_view(projectJson.constData(), size_t(projectJson.size())));
     if (format == QLatin1String("jpg")) spec.attribute("Compression", "jpeg:92");
     // One PNG filter for every row ("up": each byte less the one above) instead of libpng's trial of all
     // five per row: a render of the default project at 1280x720 encodes in about half the time, 3% larger.
@@ -137,10 +140,20 @@ Status writeImage(const QString& path, const RenderedImage& image, const ImageWr
     const QString e = ok ? QString() : qs(out->geterror());
     const bool closed = out->close();
     if (!ok || !closed) return failed(QStringLiteral("write failed"), e.isEmpty() ? qs(out->geterror()) : e);
+    if (pngWithProject)
+        if (Status appended = appendProjectChunk(temporary, projectJson); !appended)
+            return failed(QStringLiteral("write failed"), QString::fromStdString(appended.message()));
     // Encoders do not all report a short write (a full disk gave a truncated PNG and success): the file
     // is decoded again, whole, before it may replace anything.
     if (auto broken = readBackError(temporary, image.width, image.height))
         return failed(QStringLiteral("write failed"), *broken);
+    if (pngWithProject) {
+        const Result<std::optional<QByteArray>> carried = readProjectChunk(temporary, kMaxProjectFileBytes);
+        if (!carried || !*carried || (*carried)->size() != projectJson.size())
+            return failed(QStringLiteral("write failed"),
+                          carried ? QStringLiteral("the project it carries does not read back")
+                                  : QString::fromStdString(carried.message()));
+    }
     return statusOf(replaceWith(temporary, target));
 }
 
@@ -151,6 +164,16 @@ Result<QByteArray> readProjectFromImage(const QString& path)
     if (!format || (*format != QLatin1String("png") && *format != QLatin1String("exr")))
         return failed(QStringLiteral("%1: only PNG and EXR images carry a Strata project").arg(path));
     if (auto notRegular = checkRegularFile(path)) return failed(QStringLiteral("%1: %2").arg(path, *notRegular));
+    const auto none = [&] {
+        return failed(
+            QStringLiteral("%1: this image carries no Strata project (only images exported by Strata do)").arg(path));
+    };
+    if (*format == QLatin1String("png")) {
+        Result<std::optional<QByteArray>> chunk = readProjectChunk(path, kMaxProjectFileBytes);
+        if (!chunk) return fail(chunk.message());
+        if (!*chunk || (*chunk)->isEmpty()) return none();
+        return std::move(**chunk);
+    }
     // Only the header is read, with the reader the extension names (no guessing among all formats).
     OIIO::ImageSpec config;
     config.attribute("oiio:try_all_readers", 0);
@@ -164,9 +187,7 @@ Result<QByteArray> readProjectFromImage(const QString& path)
                           .arg(path)
                           .arg(double(json.size()) / (1024.0 * 1024.0), 0, 'f', 1)
                           .arg(kMaxProjectFileBytes / (1024 * 1024)));
-    if (json.empty())
-        return failed(
-            QStringLiteral("%1: this image carries no Strata project (only images exported by Strata do)").arg(path));
+    if (json.empty()) return none();
     return QByteArray(json.data(), qsizetype(json.size()));
 }
 

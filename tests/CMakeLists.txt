@@ -76,6 +76,8 @@ gtest_discover_tests(strata_render_tests DISCOVERY_TIMEOUT 60)
 
 # Headless rendering (surfaceless EGL) and image files (OpenImageIO).
 strata_headless_test(strata_offscreen_tests render/OffscreenRenderTest.cpp strata_image PkgConfig::OIIO)
+# The project a PNG carries, in a chunk Strata writes and reads itself (no GL: the image files only).
+strata_headless_test(strata_png_chunk_tests render/PngProjectChunkTest.cpp strata_image PkgConfig::OIIO)
 
 # shaders/parallax.glsl against core's CPU reference, headless.
 strata_headless_test(strata_parallax_tests render/ParallaxParityTest.cpp strata_render)
