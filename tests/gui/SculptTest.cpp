@@ -325,14 +325,18 @@ private Q_SLOTS:
         // The studio's own question: the press returns at once (a timer would otherwise have to close the
         // question for it to return), and no stroke starts while it is open.
         bool closedByTimer = false;
-        QTimer::singleShot(5000, &w, [&] {
+        QTimer rescue; // stopped once the press has returned: it must not close the questions asked below
+        rescue.setSingleShot(true);
+        QObject::connect(&rescue, &QTimer::timeout, &w, [&] {
             for (QWidget* top : QApplication::topLevelWidgets())
                 if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible()) {
                     closedByTimer = true;
                     box->button(QMessageBox::No)->click();
                 }
         });
+        rescue.start(5000);
         QVERIFY(!session->beginStroke(*hit));
+        rescue.stop();
         QVERIFY2(!closedByTimer, "the question ran an event loop of its own inside the press");
         QMessageBox* question = nullptr;
         QTRY_VERIFY((question = w.findChild<QMessageBox*>(QStringLiteral("replaceDamagedLayerQuestion"))) &&
