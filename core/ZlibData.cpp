@@ -1,5 +1,7 @@
 #include "ZlibData.h"
 
+#include "LargeBuffer.h"
+
 #include <QtEndian>
 
 #include <libdeflate.h>
@@ -62,6 +64,21 @@ std::optional<QByteArray> zlibUncompress(QByteArrayView framed)
     QByteArray raw(qsizetype(*length), Qt::Uninitialized);
     if (!zlibUncompress(framed, raw.data())) return std::nullopt;
     return raw;
+}
+
+std::optional<QByteArray> zlibInflateAtMost(QByteArrayView stream, qsizetype maxBytes, bool& tooLarge)
+{
+    tooLarge = false;
+    const std::unique_ptr<libdeflate_decompressor, FreeDecompressor> decompressor(libdeflate_alloc_decompressor());
+    if (!decompressor || maxBytes < 0) return std::nullopt;
+    // Room for the most it may be: pages never written cost nothing (core/LargeBuffer.h).
+    LargeBuffer out{size_t(maxBytes)};
+    size_t read = 0, inflated = 0;
+    const libdeflate_result r = libdeflate_zlib_decompress_ex(decompressor.get(), stream.data(), size_t(stream.size()),
+                                                              out.data(), out.size(), &read, &inflated);
+    if (r == LIBDEFLATE_INSUFFICIENT_SPACE) tooLarge = true;
+    if (r != LIBDEFLATE_SUCCESS || read != size_t(stream.size())) return std::nullopt;
+    return QByteArray(out.data(), qsizetype(inflated));
 }
 
 quint32 crc32Of(QByteArrayView data, quint32 crc)

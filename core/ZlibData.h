@@ -21,6 +21,10 @@ std::optional<QByteArray> zlibUncompress(QByteArrayView framed);
 // The same into memory of the caller's, which has room for exactly the zlibFramedLength it says.
 bool zlibUncompress(QByteArrayView framed, char* out);
 
+// A bare zlib stream (no qCompress frame: a PNG's zTXt or iTXt text) inflated, when it inflates to at most
+// `maxBytes`; `tooLarge` says whether it would have been more (a damaged stream says nothing of the kind).
+std::optional<QByteArray> zlibInflateAtMost(QByteArrayView stream, qsizetype maxBytes, bool& tooLarge);
+
 // zlib's CRC-32 of `data`, continuing from `crc` (0 to start): the checksum of a PNG chunk too.
 quint32 crc32Of(QByteArrayView data, quint32 crc = 0);
 

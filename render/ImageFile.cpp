@@ -16,6 +16,8 @@
 #include <set>
 #include <vector>
 
+#include <unistd.h>
+
 namespace strata::render {
 namespace {
 
@@ -126,7 +128,7 @@ Status writeImage(const QString& path, const RenderedImage& image, const ImageWr
     if (temporary.isEmpty()) return fail(tempError.toStdString());
     auto failed = [&](const QString& what, const QString& why) -> Status {
         QFile::remove(temporary);
-        const double bytes = double(image.width) * image.height * 4 * (depth / 8.0);
+        const double bytes = double(image.width) * image.height * 4 * (depth / 8.0) + double(projectJson.size());
         return fail(QStringLiteral("%1: %2: %3")
                         .arg(path, what, writeFailureReason(temporary, qint64(bytes), why))
                         .toStdString());
@@ -148,12 +150,16 @@ Status writeImage(const QString& path, const RenderedImage& image, const ImageWr
     if (auto broken = readBackError(temporary, image.width, image.height))
         return failed(QStringLiteral("write failed"), *broken);
     if (pngWithProject) {
-        const Result<std::optional<QByteArray>> carried = readProjectChunk(temporary, kMaxProjectFileBytes);
+        const Result<std::optional<QByteArray>> carried = readProjectChunk(temporary, projectJson.size());
         if (!carried || !*carried || (*carried)->size() != projectJson.size())
             return failed(QStringLiteral("write failed"),
                           carried ? QStringLiteral("the project it carries does not read back")
                                   : QString::fromStdString(carried.message()));
     }
+    // On the disk before it replaces anything: a power cut after the rename must not leave an empty file
+    // where the old image was (core/RegularFile.cpp's atomic writes do the same).
+    if (QFile written(temporary); !written.open(QIODevice::ReadOnly) || ::fsync(written.handle()) != 0)
+        return failed(QStringLiteral("write failed"), QStringLiteral("the file could not be flushed to the disk"));
     return statusOf(replaceWith(temporary, target));
 }
 

@@ -21,10 +21,12 @@ namespace strata::render {
 // the file does not end in an IEND chunk or the write does not complete (a full disk).
 Status appendProjectChunk(const QString& path, QByteArrayView json);
 
-// The text of the first such chunk in the PNG at `path`, wherever it is (earlier versions put it before the
-// image data), read chunk by chunk without the image; nullopt when there is none. Fails when the file is not
-// a PNG, ends before its IEND, or the chunk's length or checksum is wrong; a text longer than `maxBytes`
-// fails too, before it is read.
+// The text of the first chunk with that keyword in the PNG at `path`, wherever it is (earlier versions put it
+// before the image data), read chunk by chunk without the image, and returned as soon as it is found;
+// nullopt when the file has none before its IEND. A zTXt or iTXt chunk with the keyword is read too (tools
+// that re-save an image may compress its texts). Fails when the file is not a PNG, ends before the chunk or
+// its IEND, a chunk's length is not PNG's, or the project chunk's checksum is wrong or it does not inflate; a
+// project larger than `maxBytes` fails too.
 Result<std::optional<QByteArray>> readProjectChunk(const QString& path, qint64 maxBytes);
 
 } // namespace strata::render

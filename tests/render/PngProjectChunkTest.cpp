@@ -5,9 +5,11 @@
 #include "ImageFile.h"
 #include "PngProjectChunk.h"
 #include "RenderedImage.h"
+#include "ZlibData.h"
 
 #include <QFile>
 #include <QTemporaryDir>
+#include <QtEndian>
 
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/ustring.h>
@@ -56,6 +58,31 @@ QByteArray fileBytes(const QString& path)
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
+bool writeBytes(const QString& path, const QByteArray& bytes)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(bytes) == bytes.size();
+}
+
+// `png` with a chunk of `type` holding `data` inserted before its IEND, its length and CRC as PNG has them.
+QByteArray withChunk(const QByteArray& png, const QByteArray& type, const QByteArray& data)
+{
+    QByteArray chunk(4, '\0');
+    qToBigEndian(quint32(data.size()), chunk.data());
+    chunk += type + data;
+    QByteArray crc(4, '\0');
+    qToBigEndian(crc32Of(data, crc32Of(type)), crc.data());
+    QByteArray out = png;
+    out.insert(png.size() - 12, chunk + crc);
+    return out;
+}
+
+// A bare zlib stream of `text` (qCompress's frame without its four-byte length).
+QByteArray zlibOf(const QByteArray& text)
+{
+    return qCompress(text).sliced(4);
+}
+
 } // namespace
 
 TEST(PngProjectChunk, TheProjectReadsBackWholeAfterTheImageData)
@@ -72,7 +99,7 @@ TEST(PngProjectChunk, TheProjectReadsBackWholeAfterTheImageData)
     EXPECT_EQ(types.back(), "IEND");
     EXPECT_EQ(types[types.size() - 2], "tEXt") << "after the image data, just before IEND";
     EXPECT_EQ(types.count("tEXt") - types.mid(0, types.indexOf("IDAT")).count("tEXt"), 1)
-        << "one project chunk, none before the pixels";
+        << "one text chunk after the pixels: the project's";
     // The image itself still decodes (OpenImageIO reads it as before).
     auto in = OIIO::ImageInput::open(path.toStdString());
     ASSERT_TRUE(in);
@@ -87,6 +114,8 @@ TEST(PngProjectChunk, ImagesFromEarlierVersionsRead)
     const QString path = dir.filePath("old.png");
     const QByteArray project = projectText(5000, 2);
     OIIO::ImageSpec spec(4, 4, 4, OIIO::TypeDesc::UINT8);
+    spec.attribute("Software", "Strata");
+    spec.attribute("oiio:ColorSpace", "sRGB");
     spec.attribute("strata:project", std::string(project.constData(), size_t(project.size())));
     auto out = OIIO::ImageOutput::create(path.toStdString());
     ASSERT_TRUE(out && out->open(path.toStdString(), spec));
@@ -144,6 +173,55 @@ TEST(PngProjectChunk, DamageIsSaid)
     const Status appended = appendProjectChunk(odd, "{}");
     ASSERT_FALSE(appended.ok());
     EXPECT_NE(appended.message().find("IEND"), std::string::npos) << appended.message();
+}
+
+TEST(PngProjectChunk, AnImageReSavedWithItsTextCompressedReads)
+{
+    // A tool that re-saves the image may write the project as zTXt or iTXt (ImageMagick compresses long
+    // texts into zTXt): the project reads the same.
+    QTemporaryDir dir;
+    const QString bare = dir.filePath("bare.png");
+    ASSERT_TRUE(writeImage(bare, grey(4, 4), {}, {}).ok());
+    const QByteArray png = fileBytes(bare);
+    const QByteArray project = projectText(200000, 4);
+    const QByteArray key = QByteArray("strata:project") + '\0';
+    const QList<std::pair<const char*, QByteArray>> cases = {
+        {"zTXt", key + '\0' + zlibOf(project)},
+        {"iTXt", key + QByteArray("\1\0", 2) + "en" + '\0' + "Strata project" + '\0' + zlibOf(project)},
+        {"iTXt", key + QByteArray("\0\0", 2) + '\0' + '\0' + project},
+    };
+    for (const auto& [type, data] : cases) {
+        const QString path = dir.filePath(QStringLiteral("resaved.png"));
+        ASSERT_TRUE(writeBytes(path, withChunk(png, type, data)));
+        const Result<QByteArray> back = readProjectFromImage(path);
+        ASSERT_TRUE(back.ok()) << type << ": " << back.message();
+        EXPECT_EQ(*back, project) << type;
+    }
+    // Compressed or not, a project past the limit is refused, and a stream that does not inflate is damage.
+    const QString big = dir.filePath(QStringLiteral("big.png"));
+    ASSERT_TRUE(writeBytes(big, withChunk(png, "zTXt", key + '\0' + zlibOf(QByteArray(3 << 20, ' ')))));
+    const Result<std::optional<QByteArray>> over = readProjectChunk(big, 1 << 20);
+    EXPECT_NE(over.message().find("more than the 1 MiB"), std::string::npos) << over.message();
+    const QString broken = dir.filePath(QStringLiteral("broken.png"));
+    ASSERT_TRUE(writeBytes(broken, withChunk(png, "zTXt", key + '\0' + zlibOf(project).left(1000))));
+    EXPECT_NE(readProjectFromImage(broken).message().find("does not inflate"), std::string::npos);
+}
+
+TEST(PngProjectChunk, AChunkLongerThanTheFileIsTruncationNotAnAllocation)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath("shot.png");
+    ASSERT_TRUE(writeImage(path, grey(4, 4), {}, projectText(1000, 5)).ok());
+    QByteArray bytes = fileBytes(path);
+    const qsizetype at = bytes.indexOf("strata:project") - 8; // the chunk's length
+    qToBigEndian(quint32(60 << 20), bytes.data() + at);
+    const QString damaged = dir.filePath("damaged.png");
+    ASSERT_TRUE(writeBytes(damaged, bytes));
+    const Result<QByteArray> read = readProjectFromImage(damaged);
+    EXPECT_NE(read.message().find("truncated"), std::string::npos) << read.message();
+    qToBigEndian(quint32(0x90000000u), bytes.data() + at);
+    ASSERT_TRUE(writeBytes(damaged, bytes));
+    EXPECT_NE(readProjectFromImage(damaged).message().find("length is not PNG's"), std::string::npos);
 }
 
 } // namespace strata::render
